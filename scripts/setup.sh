@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian packages rpb needs to build, test and render (Debian 12, as root).
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libbullet-dev libeigen3-dev libosmesa6-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
+  libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  python3-matplotlib python3-scipy python3-numpy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,141 @@
+// The World interface that learners talk to, in the Gymnasium / EnvPool shape, and the factory
+// that builds the three worlds on either backend.
+//
+// `reset(seed)` begins an episode and returns the discrete state; `step(action)` returns the next
+// state, the reward vector (in the paper's objective order), and separate `terminated` and
+// `truncated` flags. A reset with a seed restarts everything (generator, episode count, layout);
+// a reset without one continues the run. `spec()` is constant for a world's lifetime;
+// `snapshot()` describes the scene for the renderer.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rpb/worlds/layout.h"
+
+namespace rpb {
+
+/// The most objectives a world may have; reward vectors never allocate.
+inline constexpr int kMaxObjectives = 4;
+
+/// A reward, return or weight vector: one entry per objective, stored inline.
+using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxObjectives, 1>;
+
+/// What one action did.
+struct StepResult {
+  int state = 0;            ///< The discrete state after the action.
+  Vector reward;            ///< Reward vector, one entry per objective.
+  bool terminated = false;  ///< The episode reached a terminal state of the task.
+  bool truncated = false;   ///< The episode hit the step limit without terminating.
+};
+
+/// Constant facts about a world.
+struct WorldSpec {
+  std::string name;                     ///< "sar", "dst", "dst-convex" or "rg".
+  int version = 1;                      ///< Bumped by any change that can alter learning results.
+  std::vector<std::string> objectives;  ///< Objective names, in reward order.
+  int state_count = 0;                  ///< Discrete states are 0 .. state_count - 1.
+  int action_count = kActionCount;      ///< Actions are 0 .. action_count - 1 (east, west, north, south).
+  int step_limit = 0;                   ///< Episodes are truncated after this many actions.
+  Vector return_min;                    ///< Lower bound of each objective's undiscounted episode return.
+  Vector return_max;                    ///< Upper bound of each objective's undiscounted episode return.
+};
+
+/// The kinds of bodies a scene snapshot holds.
+enum class BodyKind : std::uint8_t {
+  kWall, kObstacle, kFire, kVictim, kTreasure, kGold, kGem, kEnemy, kHome, kAgent
+};
+
+/// The state of a body that changes during an episode.
+enum class BodyStatus : std::uint8_t { kPresent, kRescued, kDead, kTaken };
+
+/// One body of a scene snapshot; positions and sizes in metres, the body's centre at (x, y, z).
+struct Body {
+  BodyKind kind = BodyKind::kWall;
+  BodyStatus status = BodyStatus::kPresent;
+  double x = 0.0, y = 0.0, z = 0.0;
+  double size_x = 1.0, size_y = 1.0, size_z = 1.0;
+  double value = 0.0;  ///< Treasure value; 0 for other kinds.
+  bool moving = false; ///< Whether the body moves during an episode.
+  bool operator==(const Body&) const = default;
+};
+
+/// Everything a renderer needs to draw the current moment of an episode.
+struct Snapshot {
+  std::string world;
+  int rows = 0;
+  int cols = 0;
+  std::int64_t episode = 0;  ///< Episodes begun since the last seeded reset (1 for the first).
+  std::int64_t step = 0;     ///< Actions taken in this episode.
+  std::vector<Body> bodies;
+};
+
+/// The interface of every world.
+class World {
+ public:
+  virtual ~World() = default;
+  /// Constant description of the world.
+  virtual const WorldSpec& spec() const = 0;
+  /// Begins an episode; with a seed, restarts the run from that seed. Returns the state.
+  virtual int reset(std::optional<std::uint64_t> seed = std::nullopt) = 0;
+  /// Takes one action (0 .. action_count - 1) in a running episode.
+  virtual StepResult step(int action) = 0;
+  /// The current scene, for rendering.
+  virtual Snapshot snapshot() const = 0;
+  /// The layout in force now (it changes on relocation).
+  virtual const Layout& layout() const = 0;
+  /// Moves the agent to `cell` at rest, keeping the episode's other state (for tests and tools).
+  virtual void teleport(int cell) = 0;
+};
+
+/// Which motion model a world uses.
+enum class Backend : std::uint8_t {
+  kGrid,    ///< Exact reference model: the agent moves cell to cell in discrete time.
+  kBullet,  ///< Physical model: a rigid body driven through a Bullet scene.
+};
+
+/// Physical parameters of the Bullet backend (docs/worlds.md explains each choice).
+struct PhysicsSettings {
+  int ticks_per_action = 4;           ///< Fixed physics ticks per action.
+  double action_seconds = 0.25;       ///< Simulated duration of one action, seconds.
+  double agent_radius = 0.3;          ///< Agent sphere radius, metres.
+  double agent_mass = 1.0;            ///< Agent mass, kilograms.
+  double sensor_radius = 0.35;        ///< Radius of hazard and object overlap volumes, metres.
+  double max_speed_factor = 1.25;     ///< Speed cap of the controller, times 1 m / action_seconds.
+};
+
+/// Non-stationary relocation of objects between episodes.
+struct Relocation {
+  int every_episodes = 0;  ///< Relocate after this many episodes; 0 disables relocation.
+  double fraction = 0.25;  ///< Fraction of the objects that move (at least one).
+};
+
+/// How to build a world.
+struct WorldOptions {
+  std::string name = "sar";          ///< "sar", "dst", "dst-convex" or "rg".
+  Backend backend = Backend::kBullet;
+  std::optional<Layout> layout;      ///< A custom layout; the canonical map when empty.
+  bool random_layout = false;        ///< Draw a fresh layout from each seeded reset.
+  Relocation relocation;             ///< Non-stationary relocation; off by default.
+  PhysicsSettings physics;           ///< Used by the Bullet backend.
+};
+
+/// The names of the worlds, in the order `rpb worlds` lists them.
+const std::vector<std::string>& world_names();
+
+/// Parses a backend name ("grid" or "bullet"); nullopt for anything else.
+std::optional<Backend> parse_backend(std::string_view name);
+
+/// The name of a backend.
+std::string_view backend_name(Backend backend);
+
+/// Builds a world. Throws std::invalid_argument for an unknown name, a layout of another world,
+/// or impossible options.
+std::unique_ptr<World> make_world(const WorldOptions& options);
+
+}  // namespace rpb

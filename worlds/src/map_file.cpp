@@ -1,0 +1,398 @@
+#include "rpb/worlds/map_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace rpb {
+namespace {
+
+constexpr int kMinSide = 2;
+constexpr int kMaxSide = 64;
+constexpr int kMaxItems = 64;
+constexpr int kMaxVictims = 8;
+
+// What a world's maps may contain.
+struct MapRules {
+  std::string_view world;
+  std::string_view chars;  // allowed grid characters
+  char start;              // the character that marks the start
+};
+
+constexpr MapRules kRules[] = {
+    {"sar", ".#SFV", 'S'},
+    {"dst", ".#ST", 'S'},
+    {"dst-convex", ".#ST", 'S'},
+    {"rg", ".#HGDE", 'H'},
+};
+
+const MapRules* rules_of(std::string_view world) {
+  for (const auto& r : kRules)
+    if (r.world == world) return &r;
+  return nullptr;
+}
+
+std::optional<ItemKind> kind_of(char c) {
+  switch (c) {
+    case 'F': return ItemKind::kFire;
+    case 'V': return ItemKind::kVictim;
+    case 'T': return ItemKind::kTreasure;
+    case 'G': return ItemKind::kGold;
+    case 'D': return ItemKind::kGem;
+    case 'E': return ItemKind::kEnemy;
+    default: return std::nullopt;
+  }
+}
+
+char char_of(ItemKind kind) {
+  switch (kind) {
+    case ItemKind::kFire: return 'F';
+    case ItemKind::kVictim: return 'V';
+    case ItemKind::kTreasure: return 'T';
+    case ItemKind::kGold: return 'G';
+    case ItemKind::kGem: return 'D';
+    case ItemKind::kEnemy: return 'E';
+  }
+  return '?';
+}
+
+std::string_view name_of(ItemKind kind) {
+  switch (kind) {
+    case ItemKind::kFire: return "fire";
+    case ItemKind::kVictim: return "victim";
+    case ItemKind::kTreasure: return "treasure";
+    case ItemKind::kGold: return "gold";
+    case ItemKind::kGem: return "gem";
+    case ItemKind::kEnemy: return "enemy";
+  }
+  return "object";
+}
+
+// A semantic problem of a layout, located at a cell (or -1 for the whole map).
+struct Problem {
+  int cell = -1;
+  std::string what;
+};
+
+std::optional<Problem> find_problem(const Layout& l) {
+  const MapRules* rules = rules_of(l.world);
+  if (rules == nullptr) return Problem{-1, fmt::format("unknown world '{}'", l.world)};
+  if (l.rows < kMinSide || l.rows > kMaxSide || l.cols < kMinSide || l.cols > kMaxSide)
+    return Problem{-1, fmt::format("grid is {}x{}; each side must be {} to {} cells", l.rows,
+                                   l.cols, kMinSide, kMaxSide)};
+  if (l.solid.size() != static_cast<std::size_t>(l.cell_count()))
+    return Problem{-1, "solid flags do not match the grid size"};
+  if (l.start < 0 || l.start >= l.cell_count() || l.is_solid(l.start))
+    return Problem{l.start, "the start must be a free cell"};
+  if (static_cast<int>(l.items.size()) > kMaxItems)
+    return Problem{-1, fmt::format("{} objects; at most {}", l.items.size(), kMaxItems)};
+
+  std::vector<int> owner(static_cast<std::size_t>(l.cell_count()), -1);
+  int victims = 0, treasures = 0, gold = 0, gems = 0;
+  for (std::size_t i = 0; i < l.items.size(); ++i) {
+    const Item& item = l.items[i];
+    if (item.cell < 0 || item.cell >= l.cell_count()) return Problem{-1, "object outside the grid"};
+    if (rules->chars.find(char_of(item.kind)) == std::string_view::npos)
+      return Problem{item.cell, fmt::format("a {} does not belong in world '{}'", name_of(item.kind), l.world)};
+    if (l.is_solid(item.cell)) return Problem{item.cell, fmt::format("{} on a solid cell", name_of(item.kind))};
+    if (item.cell == l.start) return Problem{item.cell, fmt::format("{} on the start cell", name_of(item.kind))};
+    if (owner[static_cast<std::size_t>(item.cell)] >= 0)
+      return Problem{item.cell, "two objects on one cell"};
+    owner[static_cast<std::size_t>(item.cell)] = static_cast<int>(i);
+    victims += item.kind == ItemKind::kVictim;
+    treasures += item.kind == ItemKind::kTreasure;
+    gold += item.kind == ItemKind::kGold;
+    gems += item.kind == ItemKind::kGem;
+    if (item.kind == ItemKind::kTreasure && !std::isfinite(item.value))
+      return Problem{item.cell, "treasure needs a finite value (an 'at ROW COL value=V' line)"};
+    if (item.period < 1) return Problem{item.cell, "period must be at least 1"};
+    if (!item.path.empty()) {
+      if (item.kind != ItemKind::kFire && item.kind != ItemKind::kEnemy)
+        return Problem{item.cell, fmt::format("a {} cannot move; only fires and enemies patrol", name_of(item.kind))};
+      if (item.path.front() != item.cell)
+        return Problem{item.cell, "a path must begin at the object's own cell"};
+      for (std::size_t k = 0; k < item.path.size(); ++k) {
+        const int c = item.path[k];
+        if (c < 0 || c >= l.cell_count()) return Problem{item.cell, "path leaves the grid"};
+        if (l.is_solid(c)) return Problem{item.cell, "path crosses a solid cell"};
+        if (k > 0) {
+          const int p = item.path[k - 1];
+          const int dr = std::abs(l.row_of(c) - l.row_of(p));
+          const int dc = std::abs(l.col_of(c) - l.col_of(p));
+          if (dr + dc != 1) return Problem{item.cell, "path cells must be side by side, one step apart"};
+        }
+      }
+    }
+  }
+
+  if (l.world == "sar" && (victims < 1 || victims > kMaxVictims))
+    return Problem{-1, fmt::format("{} victims; a sar map needs 1 to {}", victims, kMaxVictims)};
+  if ((l.world == "dst" || l.world == "dst-convex") && treasures < 1)
+    return Problem{-1, "a dst map needs at least one treasure"};
+  if (l.world == "rg" && (gold > 1 || gems > 1 || gold + gems == 0))
+    return Problem{-1, "an rg map needs one gold or one gem or both, and at most one of each"};
+
+  std::vector<std::uint8_t> stops;
+  if (treasures > 0) {
+    stops.assign(static_cast<std::size_t>(l.cell_count()), 0);
+    for (const Item& item : l.items)
+      if (item.kind == ItemKind::kTreasure) stops[static_cast<std::size_t>(item.cell)] = 1;
+  }
+  const auto reach = reachable_cells(l, l.start, stops);
+  for (const Item& item : l.items)
+    if (is_goal(item.kind) && !reach[static_cast<std::size_t>(item.cell)])
+      return Problem{item.cell, fmt::format("{} cannot be reached from the start", name_of(item.kind))};
+  return std::nullopt;
+}
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::vector<std::string> split_words(std::string_view s) {
+  std::vector<std::string> words;
+  std::istringstream in{std::string(s)};
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+std::optional<long> parse_int(std::string_view s) {
+  if (s.empty() || s.size() > 9) return std::nullopt;
+  long v = 0;
+  std::size_t i = 0;
+  bool neg = s[0] == '-';
+  if (neg) i = 1;
+  if (i == s.size()) return std::nullopt;
+  for (; i < s.size(); ++i) {
+    if (s[i] < '0' || s[i] > '9') return std::nullopt;
+    v = v * 10 + (s[i] - '0');
+  }
+  return neg ? -v : v;
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, std::string_view source) : text_(text), source_(source) {}
+
+  Layout parse() {
+    std::istringstream in{std::string(text_)};
+    std::string raw;
+    enum { kHeader, kGrid, kOptions } section = kHeader;
+    std::vector<std::string> grid;
+    int grid_line = 0;
+    int line = 0;
+    while (std::getline(in, raw)) {
+      ++line;
+      if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+      const std::string t = trim(raw);
+      if (section == kGrid) {
+        if (t == "end") {
+          section = kOptions;
+          build_grid(grid, grid_line);
+          continue;
+        }
+        if (t.empty()) fail(line, 1, "blank line inside the grid");
+        if (grid.empty()) grid_line = line;
+        grid.push_back(t);
+        continue;
+      }
+      if (t.empty() || t[0] == '#') continue;
+      const auto words = split_words(t);
+      const int col = static_cast<int>(raw.find_first_not_of(" \t")) + 1;
+      if (section == kHeader) {
+        if (words[0] == "world") {
+          if (words.size() != 2) fail(line, col, "expected 'world NAME'");
+          if (rules_of(words[1]) == nullptr) fail(line, col, fmt::format("unknown world '{}'", words[1]));
+          layout_.world = words[1];
+        } else if (words[0] == "map") {
+          if (layout_.world.empty()) fail(line, col, "'world NAME' must come before 'map'");
+          section = kGrid;
+        } else {
+          fail(line, col, fmt::format("unexpected '{}' (expected 'world' or 'map')", words[0]));
+        }
+        continue;
+      }
+      if (words[0] != "at") fail(line, col, fmt::format("unexpected '{}' (expected 'at ROW COL key=value')", words[0]));
+      apply_options(words, line, col);
+    }
+    if (layout_.world.empty()) fail(line + 1, 1, "missing 'world NAME' line");
+    if (section == kHeader) fail(line + 1, 1, "missing 'map' section");
+    if (section == kGrid) fail(line + 1, 1, "the grid has no 'end' line");
+    if (const auto problem = find_problem(layout_)) {
+      if (problem->cell < 0) fail(grid_line_, 1, problem->what);
+      fail(grid_line_ + layout_.row_of(problem->cell), layout_.col_of(problem->cell) + 1, problem->what);
+    }
+    return std::move(layout_);
+  }
+
+ private:
+  [[noreturn]] void fail(int line, int col, const std::string& what) const {
+    throw MapError(fmt::format("{}:{}:{}: {}", source_, line, col, what));
+  }
+
+  void build_grid(const std::vector<std::string>& grid, int first_line) {
+    grid_line_ = first_line;
+    if (grid.empty()) fail(first_line, 1, "empty grid");
+    const MapRules& rules = *rules_of(layout_.world);
+    layout_.rows = static_cast<int>(grid.size());
+    layout_.cols = static_cast<int>(grid[0].size());
+    if (layout_.rows > kMaxSide || layout_.cols > kMaxSide || layout_.rows < kMinSide ||
+        layout_.cols < kMinSide)
+      fail(first_line, 1, fmt::format("grid is {}x{}; each side must be {} to {} cells",
+                                      layout_.rows, layout_.cols, kMinSide, kMaxSide));
+    layout_.solid.assign(static_cast<std::size_t>(layout_.cell_count()), 0);
+    int start_line = 0, start_col = 0;
+    for (int r = 0; r < layout_.rows; ++r) {
+      const std::string& row = grid[static_cast<std::size_t>(r)];
+      if (static_cast<int>(row.size()) != layout_.cols)
+        fail(first_line + r, 1, fmt::format("row has {} cells; the first row has {}", row.size(), layout_.cols));
+      for (int c = 0; c < layout_.cols; ++c) {
+        const char ch = row[static_cast<std::size_t>(c)];
+        const int cell = layout_.cell(r, c);
+        if (rules.chars.find(ch) == std::string_view::npos)
+          fail(first_line + r, c + 1, fmt::format("unknown character '{}' for world '{}' (expected one of {})",
+                                                  ch, layout_.world, rules.chars));
+        if (ch == '#') {
+          layout_.solid[static_cast<std::size_t>(cell)] = 1;
+        } else if (ch == rules.start) {
+          if (start_line != 0)
+            fail(first_line + r, c + 1, fmt::format("duplicate start (the first is at line {}, column {})",
+                                                    start_line, start_col));
+          start_line = first_line + r;
+          start_col = c + 1;
+          layout_.start = cell;
+        } else if (const auto kind = kind_of(ch)) {
+          layout_.items.push_back(Item{.kind = *kind,
+                                       .cell = cell,
+                                       .value = *kind == ItemKind::kTreasure ? NAN : 0.0});
+        }
+      }
+    }
+    if (start_line == 0) fail(first_line, 1, fmt::format("no start cell ('{}')", rules.start));
+  }
+
+  std::pair<int, int> parse_cell(std::string_view s, int line, int col) const {
+    const auto comma = s.find(',');
+    const auto r = comma == std::string_view::npos ? std::nullopt : parse_int(s.substr(0, comma));
+    const auto c = comma == std::string_view::npos ? std::nullopt : parse_int(s.substr(comma + 1));
+    if (!r || !c) fail(line, col, fmt::format("expected ROW,COL but found '{}'", s));
+    if (*r < 0 || *r >= layout_.rows || *c < 0 || *c >= layout_.cols)
+      fail(line, col, fmt::format("cell {},{} is outside the {}x{} grid", *r, *c, layout_.rows, layout_.cols));
+    return {static_cast<int>(*r), static_cast<int>(*c)};
+  }
+
+  void apply_options(const std::vector<std::string>& words, int line, int col) {
+    if (words.size() < 4) fail(line, col, "expected 'at ROW COL key=value ...'");
+    const auto row = parse_int(words[1]);
+    const auto c = parse_int(words[2]);
+    if (!row || !c) fail(line, col, "ROW and COL must be integers");
+    if (*row < 0 || *row >= layout_.rows || *c < 0 || *c >= layout_.cols)
+      fail(line, col, fmt::format("cell {},{} is outside the {}x{} grid", *row, *c, layout_.rows, layout_.cols));
+    const int cell = layout_.cell(static_cast<int>(*row), static_cast<int>(*c));
+    auto it = std::find_if(layout_.items.begin(), layout_.items.end(),
+                           [&](const Item& i) { return i.cell == cell; });
+    if (it == layout_.items.end()) fail(line, col, fmt::format("no object at row {}, column {}", *row, *c));
+    for (std::size_t w = 3; w < words.size(); ++w) {
+      const std::string& kv = words[w];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) fail(line, col, fmt::format("expected key=value but found '{}'", kv));
+      const std::string key = kv.substr(0, eq);
+      const std::string value = kv.substr(eq + 1);
+      if (key == "value") {
+        std::size_t used = 0;
+        double v = NAN;
+        try {
+          v = std::stod(value, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != value.size() || !std::isfinite(v)) fail(line, col, fmt::format("value '{}' is not a finite number", value));
+        if (it->kind != ItemKind::kTreasure) fail(line, col, "only a treasure has a value");
+        it->value = v;
+      } else if (key == "period") {
+        const auto p = parse_int(value);
+        if (!p || *p < 1) fail(line, col, fmt::format("period '{}' must be a whole number of actions >= 1", value));
+        it->period = static_cast<int>(*p);
+      } else if (key == "path") {
+        it->path.clear();
+        std::size_t from = 0;
+        while (from <= value.size()) {
+          auto to = value.find(';', from);
+          if (to == std::string::npos) to = value.size();
+          const auto [pr, pc] = parse_cell(std::string_view(value).substr(from, to - from), line, col);
+          it->path.push_back(layout_.cell(pr, pc));
+          from = to + 1;
+        }
+        if (it->path.size() < 2) fail(line, col, "a path needs at least two cells");
+      } else {
+        fail(line, col, fmt::format("unknown option '{}' (expected value, path or period)", key));
+      }
+    }
+  }
+
+  std::string_view text_;
+  std::string_view source_;
+  Layout layout_;
+  int grid_line_ = 1;
+};
+
+}  // namespace
+
+Layout parse_map(std::string_view text, std::string_view source) { return Parser(text, source).parse(); }
+
+Layout read_map_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MapError(fmt::format("{}: cannot read map file", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw MapError(fmt::format("{}: cannot read map file", path));
+  return parse_map(text.str(), path);
+}
+
+std::string layout_problem(const Layout& layout) {
+  const auto problem = find_problem(layout);
+  if (!problem) return {};
+  if (problem->cell < 0) return problem->what;
+  return fmt::format("row {}, column {}: {}", layout.row_of(problem->cell), layout.col_of(problem->cell),
+                     problem->what);
+}
+
+std::string format_map(const Layout& l) {
+  std::string out = fmt::format("world {}\nmap\n", l.world);
+  const char start = rules_of(l.world) ? rules_of(l.world)->start : 'S';
+  std::string grid(static_cast<std::size_t>(l.cell_count()), '.');
+  for (int c = 0; c < l.cell_count(); ++c)
+    if (l.is_solid(c)) grid[static_cast<std::size_t>(c)] = '#';
+  grid[static_cast<std::size_t>(l.start)] = start;
+  for (const Item& item : l.items) grid[static_cast<std::size_t>(item.cell)] = char_of(item.kind);
+  for (int r = 0; r < l.rows; ++r)
+    out += grid.substr(static_cast<std::size_t>(r * l.cols), static_cast<std::size_t>(l.cols)) + "\n";
+  out += "end\n";
+  for (const Item& item : l.items) {
+    std::string options;
+    if (item.kind == ItemKind::kTreasure) options += fmt::format(" value={}", item.value);
+    if (item.moves()) {
+      options += " path=";
+      for (std::size_t k = 0; k < item.path.size(); ++k)
+        options += fmt::format("{}{},{}", k ? ";" : "", l.row_of(item.path[k]), l.col_of(item.path[k]));
+    }
+    if (item.period != Item{}.period) options += fmt::format(" period={}", item.period);
+    if (!options.empty()) out += fmt::format("at {} {}{}\n", l.row_of(item.cell), l.col_of(item.cell), options);
+  }
+  return out;
+}
+
+Layout canonical_layout(std::string_view world) {
+  const std::string_view text = canonical_map_text(world);
+  if (text.empty()) throw std::invalid_argument(fmt::format("unknown world '{}'", world));
+  return parse_map(text, fmt::format("maps/{}.map", world));
+}
+
+}  // namespace rpb

@@ -1,0 +1,116 @@
+#include "motion.h"
+
+#include <cmath>
+
+namespace rpb {
+
+void GridMotion::load(const Layout& layout) {
+  layout_ = &layout;
+  next_.assign(static_cast<std::size_t>(layout.cell_count() * kActionCount), 0);
+  for (int c = 0; c < layout.cell_count(); ++c) {
+    for (int a = 0; a < kActionCount; ++a) {
+      const int n = neighbour(layout, c, a);
+      next_[static_cast<std::size_t>(c * kActionCount + a)] = (n < 0 || layout.is_solid(n)) ? c : n;
+    }
+  }
+  static_mask_.assign(static_cast<std::size_t>(layout.cell_count()), 0);
+  moving_.clear();
+  for (std::size_t i = 0; i < layout.items.size(); ++i) {
+    const Item& item = layout.items[i];
+    if (item.moves())
+      moving_.push_back(static_cast<int>(i));
+    else
+      static_mask_[static_cast<std::size_t>(item.cell)] |= std::uint64_t{1} << i;
+  }
+}
+
+void GridMotion::place(int cell, std::int64_t) { cell_ = cell; }
+
+Move GridMotion::move(int action, std::int64_t step) {
+  const int from = cell_;
+  cell_ = next_[static_cast<std::size_t>(from * kActionCount + action)];
+  std::uint64_t touched = static_mask_[static_cast<std::size_t>(cell_)];
+  for (const int i : moving_)
+    if (item_cell_at(layout_->items[static_cast<std::size_t>(i)], step + 1) == cell_)
+      touched |= std::uint64_t{1} << i;
+  return {.from = from, .cell = cell_, .touched = touched};
+}
+
+namespace {
+
+// Height of walls and obstacles, metres.
+constexpr double kSolidHeight = 1.0;
+
+physics::Vec3 at_height(Point p, double z) { return {p.x, p.y, z}; }
+
+}  // namespace
+
+void BulletMotion::load(const Layout& layout) {
+  layout_ = &layout;
+  const PhysicsSettings& s = settings_;
+  scene_.emplace(physics::SceneSettings{.tick_seconds = s.action_seconds / s.ticks_per_action,
+                                        .agent_radius = s.agent_radius,
+                                        .agent_mass = s.agent_mass,
+                                        .sensor_radius = s.sensor_radius});
+  // The outer wall: four slabs one cell thick around the grid.
+  const double w = layout.cols, h = layout.rows, z = kSolidHeight / 2;
+  const double cx = (w - 1) / 2, cy = (h - 1) / 2;
+  scene_->add_solid_box({cx, h, z}, {w / 2 + 1, 0.5, z});
+  scene_->add_solid_box({cx, -1, z}, {w / 2 + 1, 0.5, z});
+  scene_->add_solid_box({w, cy, z}, {0.5, h / 2, z});
+  scene_->add_solid_box({-1, cy, z}, {0.5, h / 2, z});
+  for (int c = 0; c < layout.cell_count(); ++c)
+    if (layout.is_solid(c)) scene_->add_solid_box(at_height(cell_center(layout, c), z), {0.5, 0.5, z});
+  moving_.clear();
+  for (std::size_t i = 0; i < layout.items.size(); ++i) {
+    const Item& item = layout.items[i];
+    scene_->add_sensor(at_height(cell_center(layout, item.cell), s.agent_radius), item.moves());
+    if (item.moves()) moving_.push_back(static_cast<int>(i));
+  }
+}
+
+void BulletMotion::move_hazards(double time) {
+  for (const int i : moving_) {
+    const Point p = item_position_at(*layout_, layout_->items[static_cast<std::size_t>(i)], time);
+    scene_->move_sensor(i, at_height(p, settings_.agent_radius));
+  }
+}
+
+void BulletMotion::place(int cell, std::int64_t step) {
+  cell_ = cell;
+  scene_->place_agent(at_height(cell_center(*layout_, cell), settings_.agent_radius));
+  move_hazards(static_cast<double>(step));
+}
+
+Move BulletMotion::move(int action, std::int64_t step) {
+  static constexpr double kDirection[kActionCount][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  const int from = cell_;
+  const Point origin = cell_center(*layout_, from);
+  const Point target{origin.x + kDirection[action][0], origin.y + kDirection[action][1]};
+  const int ticks = settings_.ticks_per_action;
+  const double dt = settings_.action_seconds / ticks;
+  const double max_speed = settings_.max_speed_factor / settings_.action_seconds;
+  std::uint64_t initial = 0, during = 0;
+  for (int i = 0; i < ticks; ++i) {
+    move_hazards(static_cast<double>(step) + static_cast<double>(i) / ticks);
+    const physics::Vec3 p = scene_->agent_position();
+    const double remaining = (ticks - i) * dt;
+    double vx = (target.x - p.x) / remaining, vy = (target.y - p.y) / remaining;
+    const double speed = std::hypot(vx, vy);
+    if (speed > max_speed) vx *= max_speed / speed, vy *= max_speed / speed;
+    scene_->set_agent_velocity({vx, vy, 0});
+    const std::uint64_t contacts = scene_->step();
+    (i == 0 ? initial : during) |= contacts;
+  }
+  move_hazards(static_cast<double>(step + 1));
+  const std::uint64_t final_contacts = scene_->touching();
+  cell_ = cell_at(*layout_, agent_position());
+  return {.from = from, .cell = cell_, .touched = final_contacts | (during & ~initial)};
+}
+
+Point BulletMotion::agent_position() const {
+  const physics::Vec3 p = scene_->agent_position();
+  return {p.x, p.y};
+}
+
+}  // namespace rpb
