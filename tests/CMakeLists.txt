@@ -1,6 +1,5 @@
 include(GoogleTest)
 add_executable(rpb_tests
-  physics/scene_test.cpp
-  worlds/layout_test.cpp)
+  worlds/agreement_test.cpp)
 target_link_libraries(rpb_tests PRIVATE rpb::worlds rpb::physics GTest::gtest_main)
 gtest_discover_tests(rpb_tests DISCOVERY_TIMEOUT 60)

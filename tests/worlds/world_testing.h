@@ -1,0 +1,28 @@
+// Helpers shared by the world tests.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "rpb/worlds/map_file.h"
+#include "rpb/worlds/world.h"
+
+namespace rpb::testing {
+
+/// The canonical layout of `world` with every hazard held still (a static layout).
+inline Layout static_layout(const std::string& world) {
+  Layout layout = canonical_layout(world);
+  for (Item& item : layout.items) item.path.clear();
+  return layout;
+}
+
+/// A world on `backend` with `layout` (the canonical one when empty).
+inline std::unique_ptr<World> make(const std::string& world, Backend backend,
+                                   std::optional<Layout> layout = std::nullopt) {
+  return make_world({.name = world, .backend = backend, .layout = std::move(layout)});
+}
+
+/// Worlds the parameterised tests run over.
+inline const char* const kWorlds[] = {"sar", "dst", "dst-convex", "rg"};
+
+}  // namespace rpb::testing
