@@ -1,5 +1,13 @@
 include(GoogleTest)
 add_executable(rpb_tests
-  worlds/agreement_test.cpp)
+  physics/scene_test.cpp
+  worlds/agreement_test.cpp
+  worlds/determinism_test.cpp
+  worlds/dst_test.cpp
+  worlds/layout_test.cpp
+  worlds/map_file_test.cpp
+  worlds/relocation_test.cpp
+  worlds/rg_test.cpp
+  worlds/sar_test.cpp)
 target_link_libraries(rpb_tests PRIVATE rpb::worlds rpb::physics GTest::gtest_main)
 gtest_discover_tests(rpb_tests DISCOVERY_TIMEOUT 60)

@@ -54,6 +54,7 @@ bool move_object(Layout& l, int object, Rng& rng) {
   for (int attempt = 0; attempt < kPlaceAttempts; ++attempt) {
     const int target = static_cast<int>(rng.below(static_cast<std::uint32_t>(l.cell_count())));
     if (l.is_solid(target) || taken[static_cast<std::size_t>(target)]) continue;
+    if (object >= 0 && target == l.items[static_cast<std::size_t>(object)].cell) continue;
     Layout trial = l;
     if (object < 0) {
       trial.solid[static_cast<std::size_t>(-1 - object)] = 0;

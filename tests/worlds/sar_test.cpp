@@ -1,0 +1,115 @@
+// Search and Rescue: death times, rescues, fire and the obstacle penalty.
+#include <gtest/gtest.h>
+
+#include "rpb/worlds/sar.h"
+#include "world_testing.h"
+
+namespace rpb {
+namespace {
+
+constexpr int kVictims = 4;
+constexpr int kWaitingMask = (1 << kVictims) - 1;
+
+TEST(SarRules, VictimLeftAloneDiesAtItsDeathTime) {
+  const Layout l = canonical_layout("sar");
+  SarRules rules;
+  rules.load(l);
+  Rng rng(17);
+  rules.begin(l, rng);
+  int last = 0;
+  for (int v = 0; v < kVictims; ++v) {
+    EXPECT_GE(rules.death_time(v), SarRules::kDeathMin);
+    EXPECT_LE(rules.death_time(v), SarRules::kDeathMax);
+    last = std::max(last, rules.death_time(v));
+  }
+  const Move still{.from = l.start, .cell = l.start, .touched = 0};
+  for (int step = 1; step <= last; ++step) {
+    const Outcome out = rules.apply(still, step, rng);
+    for (int v = 0; v < kVictims; ++v)
+      EXPECT_EQ((out.state >> v) & 1, step < rules.death_time(v) ? 1 : 0) << "victim " << v << " step " << step;
+    EXPECT_EQ(out.terminated, step == last);
+  }
+}
+
+TEST(SarRules, DeathTimesAreUniformOverTheDocumentedRange) {
+  const Layout l = canonical_layout("sar");
+  SarRules rules;
+  rules.load(l);
+  Rng rng(5);
+  std::vector<int> seen(SarRules::kDeathMax + 1, 0);
+  const int episodes = 20000;
+  double sum = 0;
+  for (int e = 0; e < episodes; ++e) {
+    rules.begin(l, rng);
+    for (int v = 0; v < kVictims; ++v) {
+      ++seen[static_cast<std::size_t>(rules.death_time(v))];
+      sum += rules.death_time(v);
+    }
+  }
+  for (int t = 0; t <= SarRules::kDeathMax; ++t) EXPECT_EQ(seen[static_cast<std::size_t>(t)] > 0, t >= SarRules::kDeathMin) << t;
+  const double mean = sum / (episodes * kVictims);
+  EXPECT_NEAR(mean, (SarRules::kDeathMin + SarRules::kDeathMax) / 2.0, 0.3);  // sd of the mean 0.15
+}
+
+class SearchAndRescue : public ::testing::TestWithParam<Backend> {};
+
+TEST_P(SearchAndRescue, StandingStillEndsWhenTheLastVictimDies) {
+  auto world = testing::make("sar", GetParam());
+  world->reset(3);
+  world->teleport(world->layout().cell(0, 1));
+  StepResult r;
+  int steps = 0;
+  int waiting = kWaitingMask;
+  do {
+    r = world->step(kNorth);  // into the outer wall
+    ++steps;
+    EXPECT_EQ(r.reward, (Vector{{0.0, -1.0 + SarRules::kBumpPenalty}}));
+    EXPECT_EQ(r.state & ~kWaitingMask & 0b10 << kVictims, 0b10 << kVictims) << "O flag: blocked";
+    EXPECT_EQ(r.state & waiting, r.state & kWaitingMask) << "a dead victim never comes back";
+    waiting = r.state & kWaitingMask;
+  } while (!r.terminated && !r.truncated);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_GE(steps, SarRules::kDeathMin);
+  EXPECT_LE(steps, SarRules::kDeathMax);
+}
+
+TEST_P(SearchAndRescue, ReachingAVictimRescuesIt) {
+  auto world = testing::make("sar", GetParam());
+  const Layout& l = world->layout();
+  world->reset(3);
+  world->teleport(l.cell(0, 1));
+  const StepResult r = world->step(kWest);  // victim 0 at (0, 0)
+  EXPECT_EQ(r.reward, (Vector{{0.0, -1.0}}));
+  EXPECT_EQ(r.state, ((l.cell(0, 0) * 8 + 1) << kVictims) | (kWaitingMask & ~1));  // H flag, victim 0 gone
+  EXPECT_FALSE(r.terminated);
+}
+
+TEST_P(SearchAndRescue, SteppingIntoFireCostsFive) {
+  auto world = testing::make("sar", GetParam());
+  const Layout& l = world->layout();
+  world->reset(3);
+  world->teleport(l.cell(3, 0));
+  const StepResult r = world->step(kSouth);  // fire at (4, 0)
+  EXPECT_EQ(r.reward, (Vector{{SarRules::kFirePenalty, -1.0}}));
+  EXPECT_EQ(r.state >> kVictims, l.cell(4, 0) * 8 + 4);  // F flag
+}
+
+TEST_P(SearchAndRescue, RescuingEveryVictimEndsTheEpisode) {
+  // Map: start between two victims; both are rescued long before any can die.
+  const Layout l = parse_map("world sar\nmap\nV.S.V\n.....\nend\n", "two");
+  auto world = testing::make("sar", GetParam(), l);
+  world->reset(1);
+  world->teleport(l.cell(0, 2));
+  world->step(kWest);
+  EXPECT_FALSE(world->step(kWest).terminated);
+  world->step(kEast);
+  world->step(kEast);
+  world->step(kEast);
+  EXPECT_TRUE(world->step(kEast).terminated);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, SearchAndRescue, ::testing::Values(Backend::kGrid, Backend::kBullet),
+                         [](const auto& info) { return std::string(backend_name(info.param)); });
+
+}  // namespace
+}  // namespace rpb
