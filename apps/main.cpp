@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -17,6 +18,44 @@ namespace {
 
 using rpb::WorldOptions;
 
+// A whole number >= 0 written in digits (CLI11's own range checks print the whole double range).
+const CLI::Validator kCount(
+    [](std::string& s) -> std::string {
+      if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
+        return "must be a whole number >= 0, got '" + s + "'";
+      return {};
+    },
+    "COUNT");
+
+// A whole number >= 1.
+const CLI::Validator kPositiveCount(
+    [](std::string& s) -> std::string {
+      if (!kCount(s).empty() || s.find_first_not_of('0') == std::string::npos)
+        return "must be a whole number >= 1, got '" + s + "'";
+      return {};
+    },
+    "N>=1");
+
+// A finite real number > 0.
+const CLI::Validator kPositiveReal(
+    [](std::string& s) -> std::string {
+      double v = 0;
+      if (!CLI::detail::lexical_cast(s, v) || !(v > 0) || !std::isfinite(v))
+        return "must be a number > 0, got '" + s + "'";
+      return {};
+    },
+    "X>0");
+
+// A fraction in (0, 1].
+const CLI::Validator kFraction(
+    [](std::string& s) -> std::string {
+      double v = 0;
+      if (!CLI::detail::lexical_cast(s, v) || !(v > 0 && v <= 1))
+        return "must be a number in (0, 1], got '" + s + "'";
+      return {};
+    },
+    "(0,1]");
+
 // Options every world-running subcommand shares.
 struct WorldArgs {
   std::string world = "sar";
@@ -26,6 +65,7 @@ struct WorldArgs {
   int relocate_every = 100;
   double relocate_fraction = 0.25;
   bool random_layout = false;
+  bool fixed_start = false;
   int ticks_per_action = rpb::PhysicsSettings{}.ticks_per_action;
 };
 
@@ -36,16 +76,17 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
   cmd.add_flag("--nonstationary", args.nonstationary,
                "Move a fraction of the objects every --relocate-every episodes");
   cmd.add_option("--relocate-every", args.relocate_every, "Episodes between relocations")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositiveCount)->capture_default_str();
   cmd.add_option("--relocate-fraction", args.relocate_fraction, "Fraction of objects that move")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(kFraction)->capture_default_str();
   cmd.add_flag("--random-layout", args.random_layout, "Draw a random layout from the seed");
+  cmd.add_flag("--fixed-start", args.fixed_start, "Keep the map's start (sar draws one per run otherwise)");
   cmd.add_option("--ticks-per-action", args.ticks_per_action, "Physics ticks per action (bullet)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositiveCount)->capture_default_str();
 }
 
 WorldOptions world_options(const WorldArgs& args) {
-  WorldOptions options{.name = args.world, .random_layout = args.random_layout};
+  WorldOptions options{.name = args.world, .random_layout = args.random_layout, .fixed_start = args.fixed_start};
   const auto backend = rpb::parse_backend(args.backend);
   if (!backend) throw std::invalid_argument(fmt::format("unknown backend '{}' (expected bullet or grid)", args.backend));
   options.backend = *backend;
@@ -97,8 +138,8 @@ int main(int argc, char** argv) {
   std::string sim_out;
   auto* simulate = app.add_subcommand("simulate", "Run a uniformly random policy; one CSV row per episode");
   add_world_options(*simulate, sim_args);
-  simulate->add_option("--episodes", episodes, "Number of episodes")->check(CLI::NonNegativeNumber)->capture_default_str();
-  simulate->add_option("--seed", sim_seed, "Seed of the run")->capture_default_str();
+  simulate->add_option("--episodes", episodes, "Number of episodes")->check(kCount)->capture_default_str();
+  simulate->add_option("--seed", sim_seed, "Seed of the run")->check(kCount)->capture_default_str();
   simulate->add_option("--out", sim_out, "CSV file to write (default: stdout)");
 
   WorldArgs bench_args;
@@ -106,8 +147,8 @@ int main(int argc, char** argv) {
   std::uint64_t bench_seed = 0;
   auto* benchmark = app.add_subcommand("bench", "Measure raw environment steps per second on one core");
   add_world_options(*benchmark, bench_args);
-  benchmark->add_option("--seconds", seconds, "Wall time to measure for")->check(CLI::PositiveNumber)->capture_default_str();
-  benchmark->add_option("--seed", bench_seed, "Seed")->capture_default_str();
+  benchmark->add_option("--seconds", seconds, "Wall time to measure for, seconds")->check(kPositiveReal)->capture_default_str();
+  benchmark->add_option("--seed", bench_seed, "Seed")->check(kCount)->capture_default_str();
 
   try {
     app.parse(argc, argv);

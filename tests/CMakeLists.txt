@@ -11,3 +11,6 @@ add_executable(rpb_tests
   worlds/sar_test.cpp)
 target_link_libraries(rpb_tests PRIVATE rpb::worlds rpb::physics GTest::gtest_main)
 gtest_discover_tests(rpb_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:rpb>)
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

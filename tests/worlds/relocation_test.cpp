@@ -115,3 +115,18 @@ TEST(WorldStart, SearchAndRescueStartIsDrawnPerRunOtherWorldsKeepTheirs) {
 
 }  // namespace
 }  // namespace rpb
+
+namespace rpb {
+namespace {
+
+TEST(WorldStart, FixedStartKeepsTheMapsStart) {
+  const Layout canonical = canonical_layout("sar");
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    auto sar = make_world({.name = "sar", .backend = Backend::kGrid, .fixed_start = true});
+    sar->reset(seed);
+    EXPECT_EQ(sar->layout().start, canonical.start);
+  }
+}
+
+}  // namespace
+}  // namespace rpb

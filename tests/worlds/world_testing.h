@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include "rpb/worlds/map_file.h"
@@ -26,3 +27,8 @@ inline std::unique_ptr<World> make(const std::string& world, Backend backend,
 inline const char* const kWorlds[] = {"sar", "dst", "dst-convex", "rg"};
 
 }  // namespace rpb::testing
+
+namespace rpb {
+/// Test names and failure messages print a backend by its name.
+inline void PrintTo(Backend backend, std::ostream* os) { *os << backend_name(backend); }
+}  // namespace rpb

@@ -67,7 +67,7 @@ std::unique_ptr<World> make_world(const WorldOptions& options) {
     throw std::invalid_argument(fmt::format("the map is for world '{}', not '{}'", layout.world, options.name));
   if (const std::string problem = layout_problem(layout); !problem.empty())
     throw std::invalid_argument(fmt::format("invalid layout: {}", problem));
-  if (options.name == "sar") return build<SarRules>(options, std::move(layout), true);
+  if (options.name == "sar") return build<SarRules>(options, std::move(layout), !options.fixed_start);
   if (options.name == "rg") return build<RgRules>(options, std::move(layout), false);
   return build<DstRules>(options, std::move(layout), false);
 }

@@ -121,6 +121,7 @@ struct WorldOptions {
   Backend backend = Backend::kBullet;
   std::optional<Layout> layout;      ///< A custom layout; the canonical map when empty.
   bool random_layout = false;        ///< Draw a fresh layout from each seeded reset.
+  bool fixed_start = false;          ///< Keep the map's start (sar draws one per run otherwise).
   Relocation relocation;             ///< Non-stationary relocation; off by default.
   PhysicsSettings physics;           ///< Used by the Bullet backend.
 };

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The module layering of DESIGN.md section 2: Bullet only in physics/src, OSMesa and OpenCV only in
+# render/, nothing in learning/ that includes physics or render, no Bullet in a public header.
+# Usage: layering_test.sh SOURCE_DIR
+set -u
+cd "$1" || exit 1
+passed=0 failed=0
+check() {  # check DESCRIPTION FILES...: passes when no file is listed
+  local what=$1; shift
+  if [ $# -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what: $*"; fi
+}
+src_files() { find "$@" -type f \( -name '*.h' -o -name '*.cpp' -o -name '*.hpp' \) 2>/dev/null; }
+bullet='#include *[<"](bt[A-Z]|btBullet|BulletCollision|BulletDynamics|LinearMath)'
+check "Bullet outside physics/src" $(src_files worlds learning render apps physics/include | xargs -r grep -lE "$bullet")
+check "OSMesa or OpenCV outside render" $(src_files physics worlds learning apps | xargs -r grep -lE '#include *[<"](GL/osmesa|GL/gl|opencv2)')
+check "learning includes physics or render" $(src_files learning | xargs -r grep -lE '#include *"rpb/(physics|render)/')
+check "worlds includes learning or render" $(src_files worlds | xargs -r grep -lE '#include *"rpb/(learning|render)/')
+check "a public header includes physics" $(src_files worlds/include learning/include 2>/dev/null | xargs -r grep -lE '#include *"rpb/physics/')
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
