@@ -9,93 +9,16 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "cli_options.h"
 #include "output.h"
+#include "run_command.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/world.h"
 #include "simulate.h"
 
 namespace {
 
-using rpb::WorldOptions;
-
-// A whole number >= 0 written in digits (CLI11's own range checks print the whole double range).
-const CLI::Validator kCount(
-    [](std::string& s) -> std::string {
-      if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
-        return "must be a whole number >= 0, got '" + s + "'";
-      return {};
-    },
-    "COUNT");
-
-// A whole number >= 1.
-const CLI::Validator kPositiveCount(
-    [](std::string& s) -> std::string {
-      if (!kCount(s).empty() || s.find_first_not_of('0') == std::string::npos)
-        return "must be a whole number >= 1, got '" + s + "'";
-      return {};
-    },
-    "N>=1");
-
-// A finite real number > 0.
-const CLI::Validator kPositiveReal(
-    [](std::string& s) -> std::string {
-      double v = 0;
-      if (!CLI::detail::lexical_cast(s, v) || !(v > 0) || !std::isfinite(v))
-        return "must be a number > 0, got '" + s + "'";
-      return {};
-    },
-    "X>0");
-
-// A fraction in (0, 1].
-const CLI::Validator kFraction(
-    [](std::string& s) -> std::string {
-      double v = 0;
-      if (!CLI::detail::lexical_cast(s, v) || !(v > 0 && v <= 1))
-        return "must be a number in (0, 1], got '" + s + "'";
-      return {};
-    },
-    "(0,1]");
-
-// Options every world-running subcommand shares.
-struct WorldArgs {
-  std::string world = "sar";
-  std::string backend = "bullet";
-  std::string map;
-  bool nonstationary = false;
-  int relocate_every = 100;
-  double relocate_fraction = 0.25;
-  bool random_layout = false;
-  bool fixed_start = false;
-  int ticks_per_action = rpb::PhysicsSettings{}.ticks_per_action;
-};
-
-void add_world_options(CLI::App& cmd, WorldArgs& args) {
-  cmd.add_option("--world", args.world, "World: sar, dst, dst-convex or rg")->capture_default_str();
-  cmd.add_option("--backend", args.backend, "Motion backend: bullet or grid")->capture_default_str();
-  cmd.add_option("--map", args.map, "A map file to use instead of the canonical layout");
-  cmd.add_flag("--nonstationary", args.nonstationary,
-               "Move a fraction of the objects every --relocate-every episodes");
-  cmd.add_option("--relocate-every", args.relocate_every, "Episodes between relocations")
-      ->check(kPositiveCount)->capture_default_str();
-  cmd.add_option("--relocate-fraction", args.relocate_fraction, "Fraction of objects that move")
-      ->check(kFraction)->capture_default_str();
-  cmd.add_flag("--random-layout", args.random_layout, "Draw a random layout from the seed");
-  cmd.add_flag("--fixed-start", args.fixed_start, "Keep the map's start (sar draws one per run otherwise)");
-  cmd.add_option("--ticks-per-action", args.ticks_per_action, "Physics ticks per action (bullet)")
-      ->check(kPositiveCount)->capture_default_str();
-}
-
-WorldOptions world_options(const WorldArgs& args) {
-  WorldOptions options{.name = args.world, .random_layout = args.random_layout, .fixed_start = args.fixed_start};
-  const auto backend = rpb::parse_backend(args.backend);
-  if (!backend) throw std::invalid_argument(fmt::format("unknown backend '{}' (expected bullet or grid)", args.backend));
-  options.backend = *backend;
-  if (!args.map.empty()) options.layout = rpb::read_map_file(args.map);
-  if (args.nonstationary)
-    options.relocation = {.every_episodes = args.relocate_every, .fraction = args.relocate_fraction};
-  options.physics.ticks_per_action = args.ticks_per_action;
-  return options;
-}
+using namespace rpb::app;
 
 int run_worlds(bool json) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
@@ -150,6 +73,8 @@ int main(int argc, char** argv) {
   benchmark->add_option("--seconds", seconds, "Wall time to measure for, seconds")->check(kPositiveReal)->capture_default_str();
   benchmark->add_option("--seed", bench_seed, "Seed")->check(kCount)->capture_default_str();
 
+  const auto run = rpb::app::add_run_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -167,6 +92,7 @@ int main(int argc, char** argv) {
 
   try {
     if (worlds->parsed()) return run_worlds(worlds_json);
+    if (const int rc = run(); rc >= 0) return rc;
     if (simulate->parsed()) {
       const auto world = rpb::make_world(world_options(sim_args));
       const std::string csv = rpb::app::simulate_csv(*world, episodes, sim_seed);

@@ -1,5 +1,12 @@
 include(GoogleTest)
 add_executable(rpb_tests
+  learning/coverage_set_test.cpp
+  learning/distance_test.cpp
+  learning/preferences_test.cpp
+  learning/protocol_test.cpp
+  learning/robustness_test.cpp
+  learning/rpb_test.cpp
+  learning/sql_test.cpp
   physics/scene_test.cpp
   worlds/agreement_test.cpp
   worlds/determinism_test.cpp
@@ -9,7 +16,7 @@ add_executable(rpb_tests
   worlds/relocation_test.cpp
   worlds/rg_test.cpp
   worlds/sar_test.cpp)
-target_link_libraries(rpb_tests PRIVATE rpb::worlds rpb::physics GTest::gtest_main)
+target_link_libraries(rpb_tests PRIVATE rpb::learning rpb::worlds rpb::physics GTest::gtest_main)
 gtest_discover_tests(rpb_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:rpb>)

@@ -1,0 +1,197 @@
+#include "run_command.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+
+#include "cli_options.h"
+#include "output.h"
+#include "rpb/learning/preferences.h"
+#include "rpb/learning/protocol.h"
+
+namespace rpb::app {
+namespace {
+
+struct RunArgs {
+  WorldArgs world;
+  std::string algo = "rpb";
+  int runs = 1;
+  int episodes_per_pref = 800;
+  std::string prefs = "paper";
+  double phi = 0;  // 0: the paper's choice for the world
+  std::string distance = "euclidean";
+  std::string robustness = "stability";
+  int window = 50;
+  SqlConfig sql;
+  std::uint64_t seed = 0;
+  int jobs = 0;  // 0: all cores
+  std::string out;
+  bool force = false;
+};
+
+// The paper's threshold per world: 0.25 for SAR, 0.15 for DST and RG.
+double paper_phi(const std::string& world) { return world == "sar" ? 0.25 : 0.15; }
+
+nlohmann::ordered_json to_json(const Vector& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+nlohmann::ordered_json to_json(const Stat& s) { return {{"mean", s.mean}, {"sd", s.sd}}; }
+
+std::string episodes_csv(const std::vector<RunResult>& runs, const RunConfig& config, const WorldSpec& spec) {
+  std::string csv = "run,pref_index,episode,steps,terminated,scalarized";
+  for (const auto& o : spec.objectives) csv += ",w_" + o;
+  for (const auto& o : spec.objectives) csv += "," + o;
+  csv += "\n";
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const auto& episodes = runs[r].episodes;
+    for (std::size_t e = 0; e < episodes.size(); ++e) {
+      const EpisodeRecord& ep = episodes[e];
+      csv += fmt::format("{},{},{},{},{},{}", r, ep.preference, e, ep.steps, ep.terminated ? 1 : 0, ep.scalarized);
+      const Vector& w = config.preferences[static_cast<std::size_t>(ep.preference)];
+      for (Eigen::Index k = 0; k < w.size(); ++k) csv += fmt::format(",{}", w[k]);
+      for (Eigen::Index k = 0; k < ep.returns.size(); ++k) csv += fmt::format(",{}", ep.returns[k]);
+      csv += "\n";
+    }
+  }
+  return csv;
+}
+
+nlohmann::ordered_json summary_json(const RunArgs& a, const RunConfig& c, const WorldSpec& spec,
+                                    const std::vector<RunResult>& runs, const std::vector<std::string>& policy_files) {
+  const Summary s = summarize(runs);
+  nlohmann::ordered_json j;
+  j["rpb_version"] = RPB_VERSION;
+  j["world"] = {{"name", spec.name}, {"version", spec.version}, {"objectives", spec.objectives},
+                {"states", spec.state_count}, {"actions", spec.action_count}, {"step_limit", spec.step_limit}};
+  nlohmann::ordered_json config = {
+      {"world", a.world.world},
+      {"backend", a.world.backend},
+      {"map", a.world.map.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(a.world.map)},
+      {"nonstationary", a.world.nonstationary},
+      {"relocate_every", c.world.relocation.every_episodes},
+      {"relocate_fraction", a.world.nonstationary ? c.world.relocation.fraction : 0.0},
+      {"random_layout", a.world.random_layout},
+      {"fixed_start", a.world.fixed_start},
+      {"ticks_per_action", c.world.physics.ticks_per_action},
+      {"algorithm", a.algo},
+      {"runs", a.runs},
+      {"episodes_per_preference", c.episodes_per_preference},
+      {"window", c.window},
+      {"prefs", a.prefs},
+      {"sql", {{"alpha", c.sql.alpha}, {"gamma", c.sql.gamma}, {"epsilon", c.sql.epsilon}, {"initial_values", "optimistic"}}}};
+  if (c.algorithm == Algorithm::kRpb)
+    config["rpb"] = {{"phi", c.rpb.phi}, {"distance", distance_name(c.rpb.distance)},
+                     {"robustness", robustness_name(c.rpb.robustness)}};
+  j["config"] = config;
+  nlohmann::ordered_json seeds = nlohmann::ordered_json::array();
+  for (const RunResult& r : runs) seeds.push_back(r.seed);
+  j["seeds"] = {{"base", a.seed}, {"rule", "run i uses derive_seed(base, i)"}, {"runs", seeds}};
+  nlohmann::ordered_json prefs = nlohmann::ordered_json::array();
+  for (std::size_t p = 0; p < c.preferences.size(); ++p)
+    prefs.push_back({{"index", p}, {"w", to_json(c.preferences[p])}, {"gamma_c", to_json(s.gamma_c[p])},
+                     {"gamma_l", to_json(s.gamma_l[p])}});
+  j["preferences"] = prefs;
+  nlohmann::ordered_json changes = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < s.loss.size(); ++k)
+    changes.push_back({{"from", k}, {"to", k + 1}, {"loss", to_json(s.loss[k])}});
+  j["changes"] = changes;
+  j["mean_loss"] = to_json(s.mean_loss);
+  j["coverage_sets"] = policy_files;
+  return j;
+}
+
+int execute(RunArgs& a) {
+  namespace fs = std::filesystem;
+  RunConfig config{.world = world_options(a.world), .sql = a.sql, .episodes_per_preference = a.episodes_per_pref,
+                   .window = a.window};
+  const auto algorithm = parse_algorithm(a.algo);
+  if (!algorithm) throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected rpb, sql or sql-keep)", a.algo));
+  config.algorithm = *algorithm;
+  const auto distance = parse_distance(a.distance);
+  if (!distance) throw std::invalid_argument(fmt::format("unknown distance '{}' (expected euclidean, hamming, cosine or manhattan)", a.distance));
+  const auto robust = parse_robustness(a.robustness);
+  if (!robust) throw std::invalid_argument(fmt::format("unknown robustness metric '{}' (expected stability, iod, cv, entropy or regret)", a.robustness));
+  config.rpb = {.distance = *distance, .robustness = *robust, .phi = a.phi > 0 ? a.phi : paper_phi(a.world.world)};
+  const auto probe = make_world(config.world);
+  const WorldSpec spec = probe->spec();
+  config.preferences = resolve_preferences(a.prefs, static_cast<int>(spec.objectives.size()), derive_seed(a.seed, 0x70726566));
+  if (const std::string problem = run_config_problem(config, spec); !problem.empty()) throw std::invalid_argument(problem);
+
+  if (fs::exists(a.out) && !fs::is_directory(a.out)) throw std::runtime_error(fmt::format("--out '{}' is a file, not a folder", a.out));
+  if (fs::exists(fs::path(a.out) / "summary.json") && !a.force)
+    throw std::runtime_error(fmt::format("'{}' already holds a run (summary.json); pass --force to replace it", a.out));
+  std::error_code ec;
+  fs::create_directories(fs::path(a.out) / "policies", ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", a.out, ec.message()));
+
+  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start - std::chrono::seconds(10);
+  const auto progress = [&](const Progress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(2) && p.runs_done < p.runs) return;
+    last = now;
+    const double seconds = std::chrono::duration<double>(now - start).count();
+    const double rate = seconds > 0 ? static_cast<double>(p.episodes_done) / seconds : 0;
+    const double left = rate > 0 ? static_cast<double>(p.episodes - p.episodes_done) / rate : 0;
+    std::fprintf(stderr, "rpb run: %d/%d runs, %lld/%lld episodes, %.0f episodes/s, %.0f s left\n", p.runs_done,
+                 p.runs, static_cast<long long>(p.episodes_done), static_cast<long long>(p.episodes), rate, left);
+  };
+  const std::vector<RunResult> runs = run_set(config, a.runs, a.seed, jobs, progress);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::vector<std::string> policy_files;
+  std::int64_t steps = 0, episodes = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::string name = fmt::format("policies/run-{:03}.rpbcs", r);
+    write_file_atomically((fs::path(a.out) / name).string(), encode_coverage_set(runs[r].coverage));
+    policy_files.push_back(name);
+    for (const auto& ep : runs[r].episodes) steps += ep.steps, ++episodes;
+  }
+  write_file_atomically((fs::path(a.out) / "episodes.csv").string(), episodes_csv(runs, config, spec));
+  const nlohmann::ordered_json timing = {{"wall_seconds", wall}, {"jobs", jobs}, {"episodes", episodes}, {"steps", steps},
+                                         {"episodes_per_second", episodes / wall}, {"steps_per_second", steps / wall}};
+  write_file_atomically((fs::path(a.out) / "timing.json").string(), timing.dump(2) + "\n");
+  const nlohmann::ordered_json summary = summary_json(a, config, spec, runs, policy_files);
+  write_file_atomically((fs::path(a.out) / "summary.json").string(), summary.dump(2) + "\n");
+
+  std::printf("%s on %s (%s), %d run(s) x %zu preferences x %d episodes: mean loss %.4g (sd %.3g), %.1f s\n",
+              a.algo.c_str(), spec.name.c_str(), a.world.backend.c_str(), a.runs, config.preferences.size(),
+              config.episodes_per_preference, summary["mean_loss"]["mean"].get<double>(),
+              summary["mean_loss"]["sd"].get<double>(), wall);
+  for (const auto& p : summary["preferences"])
+    std::printf("  P%d w=(%s)  Gamma_c %.4g\n", p["index"].get<int>() + 1,
+                fmt::format("{}", fmt::join(p["w"].get<std::vector<double>>(), ", ")).c_str(),
+                p["gamma_c"]["mean"].get<double>());
+  std::printf("wrote %s/{episodes.csv,summary.json,timing.json,policies/}\n", a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run the paper's protocol: a preference schedule, learning in a world");
+  add_world_options(*cmd, args->world);
+  cmd->add_option("--algo", args->algo, "Algorithm: rpb, sql (re-initialise at each change) or sql-keep")->capture_default_str();
+  cmd->add_option("--runs", args->runs, "Independent runs")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--episodes-per-pref", args->episodes_per_pref, "Episodes per preference")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--prefs", args->prefs, "Schedule: paper, random:N or a file of preferences")->capture_default_str();
+  cmd->add_option("--phi", args->phi, "RPB threshold (default: 0.25 on sar, 0.15 on dst and rg)")->check(kPositiveReal);
+  cmd->add_option("--distance", args->distance, "RPB distance: euclidean, hamming, cosine or manhattan")->capture_default_str();
+  cmd->add_option("--robustness", args->robustness, "RPB robustness: stability, iod, cv, entropy or regret")->capture_default_str();
+  cmd->add_option("--window", args->window, "Episodes averaged for Gamma_c and Gamma_l")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--alpha", args->sql.alpha, "SQ-L learning rate")->check(kFraction)->capture_default_str();
+  cmd->add_option("--gamma", args->sql.gamma, "SQ-L discount")->check(kUnitInterval)->capture_default_str();
+  cmd->add_option("--epsilon", args->sql.epsilon, "SQ-L exploration rate")->check(kUnitInterval)->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Base seed of the run set")->check(kCount)->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")->check(kPositiveCount);
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_flag("--force", args->force, "Replace a run already in the output folder");
+  return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
+}
+
+}  // namespace rpb::app

@@ -1,0 +1,64 @@
+// Coverage sets: the learned policies of a run, and the versioned file they are saved in.
+//
+// A CoverageSet is RPB's CCS of steppingstone policies <pi, w, beta> (paper Algorithm 2), or the
+// single final policy of SQ-L. Files (`.rpbcs`) are binary, little-endian, and self-checking:
+//   "RPBCS\r\n\x1a"  magic (8 bytes)
+//   u32 format version (kCoverageFormatVersion)
+//   u32 header length, then a JSON header: world, world_version, algorithm, states, actions,
+//       objectives, and per policy its preference w and robustness beta
+//   per policy: the table's initial values (1 + M doubles), u32 count of visited states, then
+//       for each visited state its index (u32) and its actions' Q (doubles) and Qv (M doubles each)
+//   u64 FNV-1a checksum of every byte before it.
+// Rows never visited are restored to the initial values, so a load gives back an equal set.
+// A truncated, corrupted or wrong-version file is rejected with a one-line error.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rpb/learning/distance.h"
+#include "rpb/learning/q_table.h"
+
+namespace rpb {
+
+/// The version of the coverage-set file format this build reads and writes.
+inline constexpr std::uint32_t kCoverageFormatVersion = 1;
+
+/// One stored policy: its parameters, the preference it was learned for, and its robustness.
+struct SteppingStone {
+  QTable table;
+  Vector w;
+  double beta = 0.0;
+  bool operator==(const SteppingStone&) const = default;
+};
+
+/// The learned policies of one run.
+struct CoverageSet {
+  std::string world;
+  int world_version = 0;
+  std::string algorithm;
+  std::vector<SteppingStone> policies;
+
+  /// The index of the policy whose preference is nearest `w`, or -1 when empty.
+  int nearest(const Vector& w, Distance kind) const;
+
+  bool operator==(const CoverageSet&) const = default;
+};
+
+/// A coverage-set file that cannot be read or is not valid.
+class CoverageFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The bytes of a coverage-set file.
+std::string encode_coverage_set(const CoverageSet& set);
+
+/// Parses the bytes of a coverage-set file; `source` names it in errors. Throws CoverageFileError.
+CoverageSet decode_coverage_set(const std::string& bytes, const std::string& source);
+
+/// Reads a coverage-set file. Throws CoverageFileError.
+CoverageSet read_coverage_set(const std::string& path);
+
+}  // namespace rpb

@@ -1,0 +1,73 @@
+// The algorithms of the paper's protocol behind one interface: SQ-L that re-initialises at each
+// preference change (`sql`), SQ-L that keeps its last policy (`sql-keep`), and Robust Policy
+// Bootstrapping (`rpb`, paper Algorithm 2).
+//
+// The protocol tells a Learner when a preference begins, passing the scalarized returns of the
+// previous preference's last episodes (the window), and asks it for learning episodes; at the end
+// it asks for the coverage set. RPB on a change of preference w_{t-1} -> w_t:
+//   if d(w_t, w_{t-1}) > phi:
+//     p* = the stored policy nearest w_{t-1} among those with d(w*, w_{t-1}) <= phi
+//     no p*: store <Q, w_{t-1}, beta>;  beta(current) > beta(p*): replace p* with it
+//     continue from the stored policy nearest w_t
+//   else continue from the current policy.
+// At the end of a run the same store-or-replace step is applied for the last preference, so that
+// the saved set covers every region visited.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "rpb/learning/coverage_set.h"
+#include "rpb/learning/distance.h"
+#include "rpb/learning/robustness.h"
+#include "rpb/learning/sql.h"
+
+namespace rpb {
+
+/// The algorithms a run can use.
+enum class Algorithm { kRpb, kSql, kSqlKeep };
+
+/// Parses "rpb", "sql" or "sql-keep".
+std::optional<Algorithm> parse_algorithm(std::string_view name);
+
+/// The name of an algorithm.
+std::string_view algorithm_name(Algorithm algorithm);
+
+/// Parameters of RPB.
+struct RpbConfig {
+  Distance distance = Distance::kEuclidean;
+  Robustness robustness = Robustness::kStability;
+  double phi = 0.25;  ///< Preference significance threshold, in units of `distance`.
+  /// Mean return of the optimal policy for a preference; needed by the regret metric only.
+  std::function<std::optional<double>(const Vector& w)> optimal_return;
+};
+
+/// Why an RPB config is invalid for `objectives` objectives, or empty.
+std::string rpb_config_problem(const RpbConfig& config, int objectives);
+
+/// An algorithm of the protocol.
+class Learner {
+ public:
+  virtual ~Learner() = default;
+  /// A preference begins; `recent` holds the scalarized returns (under the previous preference)
+  /// of the previous preference's last episodes, empty for the first preference.
+  virtual void begin_preference(const Vector& w, std::span<const double> recent) = 0;
+  /// Runs one learning episode from `start` (the state of the caller's reset of `world`).
+  virtual Episode episode(World& world, int start, Rng& rng) = 0;
+  /// Ends the run and returns what it learned.
+  virtual CoverageSet finish(std::span<const double> recent) = 0;
+};
+
+/// Builds a learner for a world.
+std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const SqlConfig& sql,
+                                      const RpbConfig& rpb);
+
+/// The store-or-replace step of RPB (Algorithm 2, lines 3-8) on a coverage set: `candidate` is
+/// the policy of the region just left. Returns the index it was stored at, or -1 if not stored.
+int store_or_replace(CoverageSet& set, SteppingStone candidate, Distance distance, double phi);
+
+}  // namespace rpb

@@ -1,0 +1,183 @@
+#include "rpb/learning/coverage_set.h"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace rpb {
+namespace {
+
+constexpr char kMagic[8] = {'R', 'P', 'B', 'C', 'S', '\r', '\n', '\x1a'};
+static_assert(std::endian::native == std::endian::little, "coverage files are little-endian");
+
+std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ULL;
+  return h;
+}
+
+template <class T>
+void put(std::string& out, T v) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &v, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+// Reads fixed-size values from the byte string, failing cleanly past its end.
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::size_t end, const std::string& source)
+      : bytes_(bytes), end_(end), source_(source) {}
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, bytes_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  std::string take(std::size_t n) {
+    need(n);
+    std::string s = bytes_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  bool done() const { return pos_ == end_; }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw CoverageFileError(fmt::format("{}: {}", source_, what));
+  }
+
+ private:
+  void need(std::size_t n) const {
+    if (n > end_ - pos_) fail("truncated coverage-set file");
+  }
+  const std::string& bytes_;
+  std::size_t end_;
+  std::size_t pos_ = 0;
+  const std::string& source_;
+};
+
+}  // namespace
+
+int CoverageSet::nearest(const Vector& w, Distance kind) const {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < policies.size(); ++i) {
+    const double d = distance(kind, w, policies[i].w);
+    if (d < best_d) best_d = d, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+std::string encode_coverage_set(const CoverageSet& set) {
+  nlohmann::ordered_json header = {{"world", set.world}, {"world_version", set.world_version},
+                                   {"algorithm", set.algorithm}};
+  const QTable* first = set.policies.empty() ? nullptr : &set.policies.front().table;
+  header["states"] = first ? first->states : 0;
+  header["actions"] = first ? first->actions : 0;
+  header["objectives"] = first ? first->objectives : 0;
+  nlohmann::ordered_json policies = nlohmann::ordered_json::array();
+  for (const SteppingStone& p : set.policies)
+    policies.push_back({{"w", std::vector<double>(p.w.data(), p.w.data() + p.w.size())}, {"beta", p.beta}});
+  header["policies"] = policies;
+  const std::string text = header.dump();
+
+  std::string out(kMagic, sizeof kMagic);
+  put<std::uint32_t>(out, kCoverageFormatVersion);
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(text.size()));
+  out += text;
+  for (const SteppingStone& p : set.policies) {
+    const QTable& t = p.table;
+    put<double>(out, t.init_scalar);
+    for (int k = 0; k < t.objectives; ++k) put<double>(out, t.init_vector[k]);
+    std::uint32_t visited = 0;
+    for (auto v : t.visited) visited += v;
+    put<std::uint32_t>(out, visited);
+    for (int s = 0; s < t.states; ++s) {
+      if (!t.visited[static_cast<std::size_t>(s)]) continue;
+      put<std::uint32_t>(out, static_cast<std::uint32_t>(s));
+      for (int a = 0; a < t.actions; ++a) put<double>(out, t.at(s, a));
+      for (int a = 0; a < t.actions; ++a)
+        for (int k = 0; k < t.objectives; ++k) put<double>(out, t.vec(s, a)[k]);
+    }
+  }
+  put<std::uint64_t>(out, fnv1a(out.data(), out.size()));
+  return out;
+}
+
+CoverageSet decode_coverage_set(const std::string& bytes, const std::string& source) {
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw CoverageFileError(fmt::format("{}: not a coverage-set file", source));
+  if (bytes.size() < sizeof kMagic + 4 + 8) throw CoverageFileError(fmt::format("{}: truncated coverage-set file", source));
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + sizeof kMagic, 4);
+  if (version != kCoverageFormatVersion)
+    throw CoverageFileError(fmt::format("{}: coverage-set format version {}; this build reads version {}", source,
+                                        version, kCoverageFormatVersion));
+  const std::size_t body = bytes.size() - 8;
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + body, 8);
+  if (stored != fnv1a(bytes.data(), body))
+    throw CoverageFileError(fmt::format("{}: checksum mismatch: the file is truncated or corrupted", source));
+
+  Reader in(bytes, body, source);
+  in.take(sizeof kMagic);
+  in.get<std::uint32_t>();
+  const auto length = in.get<std::uint32_t>();
+  nlohmann::json header;
+  try {
+    header = nlohmann::json::parse(in.take(length));
+    CoverageSet set{.world = header.at("world").get<std::string>(),
+                    .world_version = header.at("world_version").get<int>(),
+                    .algorithm = header.at("algorithm").get<std::string>()};
+    const int states = header.at("states").get<int>();
+    const int actions = header.at("actions").get<int>();
+    const int objectives = header.at("objectives").get<int>();
+    if (states < 0 || actions < 0 || objectives < 0 || objectives > kMaxObjectives || states > (1 << 26) || actions > 64)
+      in.fail("implausible table dimensions");
+    for (const auto& p : header.at("policies")) {
+      const auto w = p.at("w").get<std::vector<double>>();
+      if (static_cast<int>(w.size()) != objectives) in.fail("a preference has the wrong number of weights");
+      SteppingStone stone{.w = Vector(objectives), .beta = p.at("beta").get<double>()};
+      for (int k = 0; k < objectives; ++k) stone.w[k] = w[static_cast<std::size_t>(k)];
+      WorldSpec shape{.objectives = std::vector<std::string>(static_cast<std::size_t>(objectives)),
+                      .state_count = states, .action_count = actions};
+      const double init_scalar = in.get<double>();
+      Vector init_vector(objectives);
+      for (int k = 0; k < objectives; ++k) init_vector[k] = in.get<double>();
+      stone.table = QTable::filled(shape, Vector::Zero(objectives), init_vector);
+      stone.table.init_scalar = init_scalar;
+      std::fill(stone.table.q.begin(), stone.table.q.end(), init_scalar);
+      const auto visited = in.get<std::uint32_t>();
+      for (std::uint32_t i = 0; i < visited; ++i) {
+        const auto s = in.get<std::uint32_t>();
+        if (s >= static_cast<std::uint32_t>(states)) in.fail("a state index is out of range");
+        const int si = static_cast<int>(s);
+        stone.table.visited[s] = 1;
+        for (int a = 0; a < actions; ++a) stone.table.at(si, a) = in.get<double>();
+        for (int a = 0; a < actions; ++a)
+          for (int k = 0; k < objectives; ++k) stone.table.vec(si, a)[k] = in.get<double>();
+      }
+      set.policies.push_back(std::move(stone));
+    }
+    if (!in.done()) in.fail("unexpected bytes after the last policy");
+    return set;
+  } catch (const nlohmann::json::exception& e) {
+    in.fail(fmt::format("bad header: {}", e.what()));
+  }
+}
+
+CoverageSet read_coverage_set(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw CoverageFileError(fmt::format("{}: cannot read coverage-set file", path));
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return decode_coverage_set(bytes.str(), path);
+}
+
+}  // namespace rpb

@@ -1,0 +1,144 @@
+#include "rpb/learning/learner.h"
+
+#include <fmt/format.h>
+
+#include <limits>
+#include <stdexcept>
+
+namespace rpb {
+
+std::optional<Algorithm> parse_algorithm(std::string_view name) {
+  if (name == "rpb") return Algorithm::kRpb;
+  if (name == "sql") return Algorithm::kSql;
+  if (name == "sql-keep") return Algorithm::kSqlKeep;
+  return std::nullopt;
+}
+
+std::string_view algorithm_name(Algorithm algorithm) {
+  switch (algorithm) {
+    case Algorithm::kRpb: return "rpb";
+    case Algorithm::kSql: return "sql";
+    case Algorithm::kSqlKeep: return "sql-keep";
+  }
+  return "?";
+}
+
+std::string rpb_config_problem(const RpbConfig& c, int objectives) {
+  const double largest = max_distance(c.distance, objectives);
+  if (!(c.phi > 0)) return fmt::format("phi must be positive, got {}", c.phi);
+  if (c.phi > largest)
+    return fmt::format("phi {} is beyond the largest {} distance two preferences can have ({:.4g})", c.phi,
+                       distance_name(c.distance), largest);
+  if (c.robustness == Robustness::kRegret && !c.optimal_return)
+    return "the regret metric needs the optimal policy's return from exact planning, which this build does not offer yet";
+  return {};
+}
+
+int store_or_replace(CoverageSet& set, SteppingStone candidate, Distance kind, double phi) {
+  int match = -1;
+  double match_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < set.policies.size(); ++i) {
+    const double d = distance(kind, set.policies[i].w, candidate.w);
+    if (d <= phi && d < match_d) match_d = d, match = static_cast<int>(i);
+  }
+  if (match < 0) {
+    set.policies.push_back(std::move(candidate));
+    return static_cast<int>(set.policies.size()) - 1;
+  }
+  if (candidate.beta > set.policies[static_cast<std::size_t>(match)].beta) {
+    set.policies[static_cast<std::size_t>(match)] = std::move(candidate);
+    return match;
+  }
+  return -1;
+}
+
+namespace {
+
+// Scalarized SQ-L behind the Learner interface; `keep` decides what a new preference starts from.
+class SqlLearner final : public Learner {
+ public:
+  SqlLearner(const WorldSpec& spec, const SqlConfig& config, bool keep)
+      : spec_(spec), config_(config), keep_(keep) {}
+
+  void begin_preference(const Vector& w, std::span<const double>) override {
+    if (!keep_ || table_.q.empty()) table_ = initial_table(spec_, w);
+    w_ = w;
+  }
+  Episode episode(World& world, int start, Rng& rng) override {
+    return learn_episode(world, start, table_, w_, config_, rng);
+  }
+  CoverageSet finish(std::span<const double>) override {
+    CoverageSet set{.world = spec_.name, .world_version = spec_.version,
+                    .algorithm = keep_ ? "sql-keep" : "sql"};
+    set.policies.push_back({.table = table_, .w = w_, .beta = 0.0});
+    return set;
+  }
+
+ private:
+  WorldSpec spec_;
+  SqlConfig config_;
+  bool keep_;
+  QTable table_;
+  Vector w_;
+};
+
+class RpbLearner final : public Learner {
+ public:
+  RpbLearner(const WorldSpec& spec, const SqlConfig& sql, const RpbConfig& rpb)
+      : spec_(spec), sql_(sql), rpb_(rpb) {
+    set_ = {.world = spec.name, .world_version = spec.version, .algorithm = "rpb"};
+  }
+
+  void begin_preference(const Vector& w, std::span<const double> recent) override {
+    if (table_.q.empty()) {
+      table_ = initial_table(spec_, w);
+    } else if (distance(rpb_.distance, w, w_) > rpb_.phi) {
+      store(recent);
+      table_ = set_.policies[static_cast<std::size_t>(set_.nearest(w, rpb_.distance))].table;
+    }
+    w_ = w;
+  }
+  Episode episode(World& world, int start, Rng& rng) override {
+    return learn_episode(world, start, table_, w_, sql_, rng);
+  }
+  CoverageSet finish(std::span<const double> recent) override {
+    store(recent);
+    return set_;
+  }
+
+ private:
+  void store(std::span<const double> recent) {
+    const RobustnessInputs inputs{.return_min = w_.dot(spec_.return_min),
+                                  .return_max = w_.dot(spec_.return_max),
+                                  .optimal_return = rpb_.optimal_return ? rpb_.optimal_return(w_) : std::nullopt};
+    const double beta = recent.empty() ? -std::numeric_limits<double>::infinity()
+                                       : robustness(rpb_.robustness, recent, inputs);
+    store_or_replace(set_, {.table = table_, .w = w_, .beta = beta}, rpb_.distance, rpb_.phi);
+  }
+
+  WorldSpec spec_;
+  SqlConfig sql_;
+  RpbConfig rpb_;
+  QTable table_;
+  Vector w_;
+  CoverageSet set_;
+};
+
+}  // namespace
+
+std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const SqlConfig& sql,
+                                      const RpbConfig& rpb) {
+  if (const std::string problem = sql_config_problem(sql); !problem.empty()) throw std::invalid_argument(problem);
+  switch (algorithm) {
+    case Algorithm::kSql: return std::make_unique<SqlLearner>(spec, sql, false);
+    case Algorithm::kSqlKeep: return std::make_unique<SqlLearner>(spec, sql, true);
+    case Algorithm::kRpb: {
+      const std::string problem = rpb_config_problem(rpb, static_cast<int>(spec.objectives.size()));
+      if (!problem.empty()) throw std::invalid_argument(problem);
+      return std::make_unique<RpbLearner>(spec, sql, rpb);
+    }
+  }
+  throw std::invalid_argument("unknown algorithm");
+}
+
+}  // namespace rpb

@@ -1,0 +1,114 @@
+// The protocol: Gamma_c, Gamma_l and the loss from the episodes, thread-count independence, and a
+// pinned result hash of a short fixed-seed run per world.
+#include "rpb/learning/protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+
+namespace rpb {
+namespace {
+
+RunConfig short_config(const char* world, Backend backend) {
+  return RunConfig{.world = {.name = world, .backend = backend},
+                   .preferences = {Vector{{0.66, 0.34}}, Vector{{0.33, 0.67}}, Vector{{0.88, 0.12}}},
+                   .episodes_per_preference = 60,
+                   .window = 10};
+}
+
+TEST(Protocol, GammaAndLossAreWindowMeansOfTheScalarizedReturns) {
+  RunConfig config = short_config("dst", Backend::kGrid);
+  config.rpb.phi = 0.15;
+  const RunResult r = run_once(config, 3);
+  ASSERT_EQ(r.episodes.size(), 180u);
+  ASSERT_EQ(r.gamma_c.size(), 3u);
+  ASSERT_EQ(r.loss.size(), 2u);
+  for (int p = 0; p < 3; ++p) {
+    double first = 0, last = 0;
+    for (int e = 0; e < 10; ++e) {
+      first += r.episodes[static_cast<std::size_t>(60 * p + e)].scalarized;
+      last += r.episodes[static_cast<std::size_t>(60 * p + 50 + e)].scalarized;
+    }
+    EXPECT_DOUBLE_EQ(r.gamma_l[static_cast<std::size_t>(p)], first / 10);
+    EXPECT_DOUBLE_EQ(r.gamma_c[static_cast<std::size_t>(p)], last / 10);
+    for (int e = 0; e < 60; ++e) {
+      const EpisodeRecord& ep = r.episodes[static_cast<std::size_t>(60 * p + e)];
+      EXPECT_EQ(ep.preference, p);
+      EXPECT_DOUBLE_EQ(ep.scalarized, config.preferences[static_cast<std::size_t>(p)].dot(ep.returns));
+    }
+  }
+  EXPECT_DOUBLE_EQ(r.loss[0], r.gamma_c[0] - r.gamma_l[1]);
+  EXPECT_DOUBLE_EQ(r.loss[1], r.gamma_c[1] - r.gamma_l[2]);
+}
+
+std::uint64_t result_hash(const std::vector<RunResult>& runs) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto add = [&](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * 0x100000001b3ULL;
+  };
+  for (const RunResult& r : runs) {
+    add(r.seed);
+    for (const EpisodeRecord& ep : r.episodes) {
+      add(static_cast<std::uint64_t>(ep.steps));
+      add(std::bit_cast<std::uint64_t>(ep.scalarized));
+    }
+    for (const SteppingStone& s : r.coverage.policies)
+      for (double q : s.table.q) add(std::bit_cast<std::uint64_t>(q));
+  }
+  return h;
+}
+
+TEST(Protocol, ResultsDoNotDependOnTheNumberOfThreads) {
+  const RunConfig config = short_config("rg", Backend::kGrid);
+  EXPECT_EQ(result_hash(run_set(config, 5, 9, 1)), result_hash(run_set(config, 5, 9, 3)));
+}
+
+TEST(Protocol, BadConfigsAreRejectedBeforeAnyRun) {
+  RunConfig config = short_config("dst", Backend::kGrid);
+  config.window = 61;
+  EXPECT_THROW(run_set(config, 1, 0, 1), std::invalid_argument);
+  config = short_config("dst", Backend::kGrid);
+  config.preferences.push_back(Vector{{0.7, 0.7}});
+  EXPECT_THROW(run_set(config, 1, 0, 1), std::invalid_argument);
+  config = short_config("dst", Backend::kGrid);
+  config.rpb.phi = 1.5;  // beyond sqrt(2)
+  EXPECT_EQ(run_config_problem(config, make_world(config.world)->spec()),
+            "phi 1.5 is beyond the largest euclidean distance two preferences can have (1.414)");
+}
+
+struct Pinned {
+  const char* world;
+  Backend backend;
+  Algorithm algorithm;
+  std::uint64_t hash;  // regenerated only on purpose, in a commit that says why
+  friend void PrintTo(const Pinned& p, std::ostream* os) {
+    *os << p.world << "/" << backend_name(p.backend) << "/" << algorithm_name(p.algorithm);
+  }
+};
+
+class PinnedRun : public ::testing::TestWithParam<Pinned> {};
+
+TEST_P(PinnedRun, ShortFixedSeedRunMatchesItsPinnedHash) {
+  RunConfig config = short_config(GetParam().world, GetParam().backend);
+  config.algorithm = GetParam().algorithm;
+  const std::uint64_t h = result_hash(run_set(config, 2, 2026, 2));
+  EXPECT_EQ(h, GetParam().hash) << std::hex << "actual 0x" << h;
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, PinnedRun,
+                         ::testing::Values(Pinned{"sar", Backend::kGrid, Algorithm::kRpb, 0x168bd2e95efe8c44},
+                                           Pinned{"sar", Backend::kBullet, Algorithm::kRpb, 0x2dd5f4825803a08d},
+                                           Pinned{"dst", Backend::kGrid, Algorithm::kRpb, 0x8bf76e1f3bcec51b},
+                                           Pinned{"dst-convex", Backend::kBullet, Algorithm::kSql, 0xfcc44536cc59a7ca},
+                                           Pinned{"rg", Backend::kGrid, Algorithm::kSqlKeep, 0xb2bee6dea8e8be27},
+                                           Pinned{"rg", Backend::kBullet, Algorithm::kRpb, 0x6aee0f26203f6fa6}),
+                         [](const auto& info) {
+                           std::string name = std::string(info.param.world) + "_" +
+                                              std::string(backend_name(info.param.backend)) + "_" +
+                                              std::string(algorithm_name(info.param.algorithm));
+                           for (auto& c : name) if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace rpb
