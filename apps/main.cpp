@@ -68,9 +68,11 @@ int main(int argc, char** argv) {
   WorldArgs bench_args;
   double seconds = 2.0;
   std::uint64_t bench_seed = 0;
+  bool bench_learn = false;
   auto* benchmark = app.add_subcommand("bench", "Measure raw environment steps per second on one core");
   add_world_options(*benchmark, bench_args);
   benchmark->add_option("--seconds", seconds, "Wall time to measure for, seconds")->check(kPositiveReal)->capture_default_str();
+  benchmark->add_flag("--learn", bench_learn, "Measure SQ-L learning steps instead of raw environment steps");
   benchmark->add_option("--seed", bench_seed, "Seed")->check(kCount)->capture_default_str();
 
   const auto run = rpb::app::add_run_command(app);
@@ -104,9 +106,11 @@ int main(int argc, char** argv) {
     }
     if (benchmark->parsed()) {
       const auto world = rpb::make_world(world_options(bench_args));
-      const auto r = rpb::app::bench(*world, seconds, bench_seed);
+      const auto r = bench_learn ? rpb::app::bench_learning(*world, seconds, bench_seed)
+                                 : rpb::app::bench(*world, seconds, bench_seed);
       nlohmann::ordered_json out = {{"world", world->spec().name},
                                     {"backend", bench_args.backend},
+                                    {"measure", bench_learn ? "sql-learning-steps" : "environment-steps"},
                                     {"steps_per_second", r.steps_per_second()},
                                     {"steps", r.steps},
                                     {"episodes", r.episodes},

@@ -4,6 +4,8 @@
 
 #include <chrono>
 
+#include "rpb/learning/preferences.h"
+#include "rpb/learning/sql.h"
 #include "rpb/worlds/rng.h"
 
 namespace rpb::app {
@@ -56,6 +58,26 @@ BenchResult bench(World& world, double seconds, std::uint64_t seed) {
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   // Keep the loop's work observable so that nothing is optimised away.
   if (checksum == 0.5) result.episodes += 0;
+  return result;
+}
+
+BenchResult bench_learning(World& world, double seconds, std::uint64_t seed) {
+  using Clock = std::chrono::steady_clock;
+  const Vector w = paper_preferences().front();
+  QTable table = initial_table(world.spec(), w);
+  Rng rng(derive_seed(seed, 1));
+  BenchResult result;
+  int start = world.reset(seed);
+  const auto begin = Clock::now();
+  const auto deadline = begin + std::chrono::duration<double>(seconds);
+  while (Clock::now() < deadline) {
+    for (int i = 0; i < 64; ++i) {
+      result.steps += learn_episode(world, start, table, w, SqlConfig{}, rng).steps;
+      ++result.episodes;
+      start = world.reset();
+    }
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
   return result;
 }
 

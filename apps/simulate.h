@@ -26,4 +26,8 @@ struct BenchResult {
 /// Steps a random policy for about `seconds` of wall time on the calling thread.
 BenchResult bench(World& world, double seconds, std::uint64_t seed);
 
+/// Runs SQ-L learning episodes (default config, the paper's first preference) for about
+/// `seconds` of wall time on the calling thread; counts learning steps.
+BenchResult bench_learning(World& world, double seconds, std::uint64_t seed);
+
 }  // namespace rpb::app

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, builds and runs the demo on its defaults: the worlds, a short random-policy
-# simulation of each on the Bullet backend, and the speed of both backends.
+# simulation of each on the Bullet backend, a short RPB experiment with its summary, and the
+# speed of both backends. Everything lands in out/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/build.sh"
@@ -14,6 +15,10 @@ for world in sar dst rg; do
   echo "== $world: 20 random-policy episodes on the Bullet backend -> $out/simulate-$world.csv"
   head -4 "$out/simulate-$world.csv"
 done
+echo "== RPB on Deep Sea Treasure, Bullet backend: 2 runs x the paper's 9 preferences x 300 episodes"
+"$rpb" run --world dst --algo rpb --runs 2 --episodes-per-pref 300 --seed 1 --force --out "$out/rpb-dst"
+echo "== The same with SQ-L re-initialised at each change, for comparison"
+"$rpb" run --world dst --algo sql --runs 2 --episodes-per-pref 300 --seed 1 --force --out "$out/sql-dst" | head -1
 echo "== Speed (steps per second on one core)"
 for world in sar dst rg; do
   for backend in grid bullet; do "$rpb" bench --world "$world" --backend "$backend" --seconds 1; done

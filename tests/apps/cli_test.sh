@@ -18,7 +18,7 @@ expect_error() {
   local lines; lines=$(wc -l <"$tmp/err")
   if [ "$rc" -eq 0 ] || [ "$rc" -ge 128 ]; then fail "$what: exit $rc"; return; fi
   if [ "$lines" -ne 1 ]; then fail "$what: $lines stderr lines: $(cat "$tmp/err")"; return; fi
-  if ! grep -qE "$pattern" "$tmp/err"; then fail "$what: '$(cat "$tmp/err")' does not match '$pattern'"; return; fi
+  if ! grep -qE -e "$pattern" "$tmp/err"; then fail "$what: '$(cat "$tmp/err")' does not match '$pattern'"; return; fi
   if [ -s "$tmp/out" ]; then fail "$what: wrote to stdout"; return; fi
   pass
 }
@@ -64,6 +64,51 @@ expect_error "zero bench time" "seconds" bench --world sar --seconds 0
 expect_error "unknown subcommand" "." fly
 expect_error "no subcommand" "subcommand" 
 expect_error "bad relocation fraction" "relocate-fraction" simulate --world sar --nonstationary --relocate-fraction 2
+
+# run: outputs, identical for any --jobs, errors.
+"$rpb" run --world dst --backend grid --runs 3 --episodes-per-pref 100 --jobs 1 --out "$tmp/j1" >/dev/null 2>&1 || fail "run --jobs 1"
+"$rpb" run --world dst --backend grid --runs 3 --episodes-per-pref 100 --jobs 2 --out "$tmp/j2" >/dev/null 2>&1 || fail "run --jobs 2"
+for f in episodes.csv summary.json policies/run-000.rpbcs policies/run-002.rpbcs; do
+  cmp -s "$tmp/j1/$f" "$tmp/j2/$f" && pass || fail "--jobs 1 and --jobs 2 differ in $f"
+done
+[ "$(head -1 "$tmp/j1/episodes.csv")" = "run,pref_index,episode,steps,terminated,scalarized,w_time,w_treasure,time,treasure" ] && pass || fail "episodes.csv header: $(head -1 "$tmp/j1/episodes.csv")"
+[ "$(wc -l <"$tmp/j1/episodes.csv")" -eq $((3 * 9 * 100 + 1)) ] && pass || fail "episodes.csv rows"
+python3 - "$tmp/j1/summary.json" <<'PY' && pass || fail "summary.json contents"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["config"]["rpb"] == {"phi": 0.15, "distance": "euclidean", "robustness": "stability"}, s["config"]
+assert s["config"]["episodes_per_preference"] == 100 and s["config"]["runs"] == 3
+assert len(s["seeds"]["runs"]) == 3 and len(s["preferences"]) == 9 and len(s["changes"]) == 8
+assert set(s["preferences"][0]["gamma_c"]) == {"mean", "sd"} and "mean" in s["mean_loss"]
+assert s["world"]["version"] == 1 and s["rpb_version"]
+PY
+[ -f "$tmp/j1/timing.json" ] && pass || fail "timing.json missing"
+printf '0.5,0.5\n-0.2,1.2\n' >"$tmp/neg.txt"
+printf '0.5,0.6\n' >"$tmp/sum.txt"
+printf 'nan,0.5\n' >"$tmp/nan.txt"
+expect_error "negative weight" "neg.txt:2: preference has a negative weight" run --world dst --prefs "$tmp/neg.txt" --out "$tmp/e1"
+expect_error "weights not summing to 1" "sum.txt:1: preference has weights that sum to 1.1, not 1" run --world dst --prefs "$tmp/sum.txt" --out "$tmp/e2"
+expect_error "NaN weight" "nan.txt:1: preference has a weight that is not a finite number" run --world dst --prefs "$tmp/nan.txt" --out "$tmp/e3"
+expect_error "phi zero" "--phi: must be a number > 0" run --world dst --phi 0 --out "$tmp/e4"
+expect_error "phi beyond the largest distance" "phi 1.5 is beyond the largest euclidean distance" run --world dst --phi 1.5 --out "$tmp/e5"
+expect_error "phi beyond the largest cosine distance" "phi 1.2 is beyond the largest cosine distance" run --world dst --phi 1.2 --distance cosine --out "$tmp/e5"
+expect_error "unknown algorithm" "unknown algorithm 'dqn'" run --world dst --algo dqn --out "$tmp/e6"
+expect_error "unknown distance" "unknown distance 'chebyshev'" run --world dst --distance chebyshev --out "$tmp/e7"
+expect_error "unknown robustness" "unknown robustness metric 'sharpe'" run --world dst --robustness sharpe --out "$tmp/e8"
+expect_error "regret needs exact planning" "regret metric needs the optimal" run --world dst --robustness regret --out "$tmp/e9"
+expect_error "zero episodes" "--episodes-per-pref: must be a whole number >= 1" run --world dst --episodes-per-pref 0 --out "$tmp/e10"
+expect_error "window beyond the episodes" "window must be 1 to 40" run --world dst --episodes-per-pref 40 --out "$tmp/e11"
+expect_error "missing --out" "out" run --world dst
+expect_error "existing run kept" "already holds a run" run --world dst --backend grid --episodes-per-pref 60 --out "$tmp/j1"
+cmp -s "$tmp/j1/summary.json" "$tmp/j2/summary.json" && pass || fail "a refused run changed the existing summary"
+for d in e1 e2 e3 e4 e5 e6 e7 e8 e9 e10 e11; do [ -e "$tmp/$d/summary.json" ] && fail "$d left a summary"; done; pass
+
+# An interrupted run leaves no file that looks whole.
+"$rpb" run --world sar --runs 50 --jobs 1 --out "$tmp/killed" >/dev/null 2>&1 &
+pid=$!
+sleep 0.5
+kill -TERM "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+[ ! -e "$tmp/killed/summary.json" ] && [ ! -e "$tmp/killed/episodes.csv" ] && pass || fail "an interrupted run left output files"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
