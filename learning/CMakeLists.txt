@@ -2,6 +2,9 @@ add_library(rpb_learning
   src/coverage_set.cpp
   src/distance.cpp
   src/learner.cpp
+  src/ols.cpp
+  src/pareto.cpp
+  src/planning.cpp
   src/preferences.cpp
   src/protocol.cpp
   src/q_table.cpp

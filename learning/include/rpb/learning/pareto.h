@@ -1,0 +1,44 @@
+// The exact convex coverage set of a layout (OLS over exact planning), and the measures of a
+// coverage set's quality against it.
+//
+// Quality measures, for a learned set S of value vectors and the true CCS C:
+// - hypervolume: the volume dominated by S and bounded below by a reference point (exact, any
+//   number of objectives, by slicing);
+// - expected utility: the mean over a set of weights of max_{v in S} w . v;
+// - maximum utility loss: the largest max_{c in C} w . c - max_{v in S} w . v over those weights;
+// - cardinality: |S|.
+#pragma once
+
+#include <vector>
+
+#include "rpb/worlds/layout.h"
+#include "rpb/worlds/world.h"
+
+namespace rpb {
+
+/// One point of a convex coverage set with the weights it is optimal for.
+struct CcsPoint {
+  Vector value;        ///< Expected discounted return per objective.
+  Vector weight_from;  ///< With two objectives: the smallest first-objective weight at which it is optimal.
+  Vector weight_to;    ///< ... and the largest.
+};
+
+/// The exact minimal CCS of `layout` with discount `gamma`, ordered by increasing weight of the
+/// first objective. Ranges are filled for two objectives.
+std::vector<CcsPoint> exact_ccs(const Layout& layout, double gamma);
+
+/// Hypervolume of the points dominated by `points` and dominating `reference`.
+double hypervolume(const std::vector<Vector>& points, const Vector& reference);
+
+/// `count` evenly spaced weights on the two-objective simplex, or, for more objectives, `count`
+/// weights drawn uniformly from the simplex with a fixed seed.
+std::vector<Vector> evaluation_weights(int objectives, int count);
+
+/// Mean over `weights` of max_{v in points} w . v.
+double expected_utility(const std::vector<Vector>& points, const std::vector<Vector>& weights);
+
+/// Largest loss of utility of `points` against `truth` over `weights`.
+double max_utility_loss(const std::vector<Vector>& points, const std::vector<Vector>& truth,
+                        const std::vector<Vector>& weights);
+
+}  // namespace rpb
