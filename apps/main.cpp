@@ -12,6 +12,7 @@
 #include "cli_options.h"
 #include "output.h"
 #include "run_command.h"
+#include "rpb/learning/pareto.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/world.h"
 #include "simulate.h"
@@ -75,6 +76,14 @@ int main(int argc, char** argv) {
   benchmark->add_flag("--learn", bench_learn, "Measure SQ-L learning steps instead of raw environment steps");
   benchmark->add_option("--seed", bench_seed, "Seed")->check(kCount)->capture_default_str();
 
+  std::string pareto_world = "dst", pareto_map, pareto_out;
+  double pareto_gamma = 1.0;
+  auto* pareto = app.add_subcommand("pareto", "Print the exact convex coverage set of a layout (OLS over exact planning)");
+  pareto->add_option("--world", pareto_world, "World: sar, dst, dst-convex or rg")->capture_default_str();
+  pareto->add_option("--map", pareto_map, "A map file to use instead of the canonical layout");
+  pareto->add_option("--gamma", pareto_gamma, "Discount factor")->check(kUnitInterval)->capture_default_str();
+  pareto->add_option("--out", pareto_out, "CSV file to write (default: stdout)");
+
   const auto run = rpb::app::add_run_command(app);
 
   try {
@@ -95,13 +104,31 @@ int main(int argc, char** argv) {
   try {
     if (worlds->parsed()) return run_worlds(worlds_json);
     if (const int rc = run(); rc >= 0) return rc;
+    if (pareto->parsed()) {
+      const auto world = rpb::make_world({.name = pareto_world, .backend = rpb::Backend::kGrid,
+                                          .layout = pareto_map.empty() ? std::nullopt
+                                                                       : std::optional(rpb::read_map_file(pareto_map))});
+      const auto& objectives = world->spec().objectives;
+      std::string csv;
+      for (const auto& o : objectives) csv += o + ",";
+      csv += fmt::format("w_{0}_from,w_{0}_to\n", objectives[0]);
+      for (const auto& p : rpb::exact_ccs(world->layout(), pareto_gamma)) {
+        for (Eigen::Index k = 0; k < p.value.size(); ++k) csv += fmt::format("{},", p.value[k]);
+        csv += fmt::format("{},{}\n", p.weight_from[0], p.weight_to[0]);
+      }
+      if (pareto_out.empty())
+        std::cout << csv;
+      else
+        write_file_atomically(pareto_out, csv);
+      return 0;
+    }
     if (simulate->parsed()) {
       const auto world = rpb::make_world(world_options(sim_args));
       const std::string csv = rpb::app::simulate_csv(*world, episodes, sim_seed);
       if (sim_out.empty())
         std::cout << csv;
       else
-        rpb::app::write_file_atomically(sim_out, csv);
+        write_file_atomically(sim_out, csv);
       return 0;
     }
     if (benchmark->parsed()) {

@@ -32,6 +32,11 @@ struct RunArgs {
   int jobs = 0;  // 0: all cores
   std::string out;
   bool force = false;
+  std::string execution = "fixed";
+  int tlo_thresholds = OfflineConfig{}.tlo_thresholds;
+  int rfpb_regions = RfpbConfig{}.regions;
+  int max_offline_episodes = ConvergenceConfig{}.max_episodes;
+  bool no_quality = false;
 };
 
 // The paper's threshold per world: 0.25 for SAR, 0.15 for DST and RG.
@@ -85,6 +90,18 @@ nlohmann::ordered_json summary_json(const RunArgs& a, const RunConfig& c, const 
   if (c.algorithm == Algorithm::kRpb)
     config["rpb"] = {{"phi", c.rpb.phi}, {"distance", distance_name(c.rpb.distance)},
                      {"robustness", robustness_name(c.rpb.robustness)}};
+  if (c.algorithm == Algorithm::kRfpb)
+    config["rfpb"] = {{"regions", c.rfpb.regions}, {"robustness", robustness_name(c.rfpb.robustness)}};
+  if (c.algorithm == Algorithm::kOls || c.algorithm == Algorithm::kTlo) {
+    const ConvergenceConfig& k = c.offline.convergence;
+    config["offline"] = {{"execution", c.offline.learn_in_execution ? "learn" : "fixed"},
+                         {"convergence", {{"min_episodes", k.min_episodes}, {"block", k.block}, {"eval_episodes", k.eval_episodes}, {"patience", k.patience},
+                                          {"tolerance", k.tolerance}, {"max_episodes", k.max_episodes}}}};
+    if (c.algorithm == Algorithm::kOls)
+      config["offline"]["ols"] = {{"epsilon", c.offline.ols_epsilon}, {"max_iterations", c.offline.ols_max_iterations}};
+    else
+      config["offline"]["tlo"] = {{"thresholds", c.offline.tlo_thresholds}, {"priority", spec.objectives}};
+  }
   j["config"] = config;
   nlohmann::ordered_json seeds = nlohmann::ordered_json::array();
   for (const RunResult& r : runs) seeds.push_back(r.seed);
@@ -99,6 +116,14 @@ nlohmann::ordered_json summary_json(const RunArgs& a, const RunConfig& c, const 
     changes.push_back({{"from", k}, {"to", k + 1}, {"loss", to_json(s.loss[k])}});
   j["changes"] = changes;
   j["mean_loss"] = to_json(s.mean_loss);
+  if (s.quality) {
+    nlohmann::ordered_json quality = {{"against", "exact CCS of each run's final layout (grid model)"},
+                                      {"gamma", c.sql.gamma},
+                                      {"hypervolume_reference", to_json(c.hypervolume_reference.value_or(spec.return_min))},
+                                      {"utility_weights", 101}};
+    for (std::size_t k = 0; k < quality_names().size(); ++k) quality[quality_names()[k]] = to_json((*s.quality)[k]);
+    j["coverage_quality"] = quality;
+  }
   j["coverage_sets"] = policy_files;
   return j;
 }
@@ -106,15 +131,22 @@ nlohmann::ordered_json summary_json(const RunArgs& a, const RunConfig& c, const 
 int execute(RunArgs& a) {
   namespace fs = std::filesystem;
   RunConfig config{.world = world_options(a.world), .sql = a.sql, .episodes_per_preference = a.episodes_per_pref,
-                   .window = a.window};
+                   .window = a.window, .quality = !a.no_quality};
+  if (a.execution != "fixed" && a.execution != "learn")
+    throw std::invalid_argument(fmt::format("unknown execution mode '{}' (expected fixed or learn)", a.execution));
+  config.offline.learn_in_execution = a.execution == "learn";
+  config.offline.tlo_thresholds = a.tlo_thresholds;
+  config.offline.convergence.max_episodes = a.max_offline_episodes;
+  config.rfpb.regions = a.rfpb_regions;
   const auto algorithm = parse_algorithm(a.algo);
-  if (!algorithm) throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected rpb, sql or sql-keep)", a.algo));
+  if (!algorithm) throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected rpb, sql, sql-keep, ols, tlo or rfpb)", a.algo));
   config.algorithm = *algorithm;
   const auto distance = parse_distance(a.distance);
   if (!distance) throw std::invalid_argument(fmt::format("unknown distance '{}' (expected euclidean, hamming, cosine or manhattan)", a.distance));
   const auto robust = parse_robustness(a.robustness);
   if (!robust) throw std::invalid_argument(fmt::format("unknown robustness metric '{}' (expected stability, iod, cv, entropy or regret)", a.robustness));
   config.rpb = {.distance = *distance, .robustness = *robust, .phi = a.phi > 0 ? a.phi : paper_phi(a.world.world)};
+  config.rfpb.robustness = *robust;
   const auto probe = make_world(config.world);
   const WorldSpec spec = probe->spec();
   config.preferences = resolve_preferences(a.prefs, static_cast<int>(spec.objectives.size()), derive_seed(a.seed, 0x70726566));
@@ -176,7 +208,7 @@ std::function<int()> add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run the paper's protocol: a preference schedule, learning in a world");
   add_world_options(*cmd, args->world);
-  cmd->add_option("--algo", args->algo, "Algorithm: rpb, sql (re-initialise at each change) or sql-keep")->capture_default_str();
+  cmd->add_option("--algo", args->algo, "Algorithm: rpb, sql (re-initialise at each change), sql-keep, ols, tlo or rfpb")->capture_default_str();
   cmd->add_option("--runs", args->runs, "Independent runs")->check(kPositiveCount)->capture_default_str();
   cmd->add_option("--episodes-per-pref", args->episodes_per_pref, "Episodes per preference")->check(kPositiveCount)->capture_default_str();
   cmd->add_option("--prefs", args->prefs, "Schedule: paper, random:N or a file of preferences")->capture_default_str();
@@ -191,6 +223,11 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")->check(kPositiveCount);
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_flag("--force", args->force, "Replace a run already in the output folder");
+  cmd->add_option("--execution", args->execution, "OLS and TLO after the offline phase: fixed (greedy) or learn (SQ-L)")->capture_default_str();
+  cmd->add_option("--tlo-thresholds", args->tlo_thresholds, "Thresholds of TLO's offline phase")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--rfpb-regions", args->rfpb_regions, "Fuzzy regions per objective weight of RFPB (>= 2)")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--max-offline-episodes", args->max_offline_episodes, "Episode cap of each offline training (OLS, TLO)")->check(kPositiveCount)->capture_default_str();
+  cmd->add_flag("--no-quality", args->no_quality, "Skip the coverage-set quality measures");
   return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
 }
 

@@ -2,14 +2,17 @@ add_library(rpb_learning
   src/coverage_set.cpp
   src/distance.cpp
   src/learner.cpp
+  src/offline.cpp
   src/ols.cpp
   src/pareto.cpp
   src/planning.cpp
   src/preferences.cpp
   src/protocol.cpp
   src/q_table.cpp
+  src/rfpb.cpp
   src/robustness.cpp
-  src/sql.cpp)
+  src/sql.cpp
+  src/tlo.cpp)
 add_library(rpb::learning ALIAS rpb_learning)
 target_include_directories(rpb_learning PUBLIC include)
 target_link_libraries(rpb_learning PUBLIC rpb::worlds PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)

@@ -74,6 +74,29 @@ int CoverageSet::nearest(const Vector& w, Distance kind) const {
   return best;
 }
 
+int CoverageSet::select(const Vector& w) const {
+  int best = -1;
+  double best_u = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < policies.size(); ++i) {
+    if (policies[i].value.size() != w.size()) return nearest(w, Distance::kEuclidean);
+    const double u = w.dot(policies[i].value);
+    if (u > best_u) best_u = u, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+namespace {
+
+std::vector<double> to_list(const Vector& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+Vector from_list(const std::vector<double>& values) {
+  Vector v(static_cast<Eigen::Index>(values.size()));
+  for (std::size_t k = 0; k < values.size(); ++k) v[static_cast<Eigen::Index>(k)] = values[k];
+  return v;
+}
+
+}  // namespace
+
 std::string encode_coverage_set(const CoverageSet& set) {
   nlohmann::ordered_json header = {{"world", set.world}, {"world_version", set.world_version},
                                    {"algorithm", set.algorithm}};
@@ -83,7 +106,7 @@ std::string encode_coverage_set(const CoverageSet& set) {
   header["objectives"] = first ? first->objectives : 0;
   nlohmann::ordered_json policies = nlohmann::ordered_json::array();
   for (const SteppingStone& p : set.policies)
-    policies.push_back({{"w", std::vector<double>(p.w.data(), p.w.data() + p.w.size())}, {"beta", p.beta}});
+    policies.push_back({{"w", to_list(p.w)}, {"beta", p.beta}, {"value", to_list(p.value)}, {"threshold", to_list(p.threshold)}});
   header["policies"] = policies;
   const std::string text = header.dump();
 
@@ -143,8 +166,12 @@ CoverageSet decode_coverage_set(const std::string& bytes, const std::string& sou
     for (const auto& p : header.at("policies")) {
       const auto w = p.at("w").get<std::vector<double>>();
       if (static_cast<int>(w.size()) != objectives) in.fail("a preference has the wrong number of weights");
-      SteppingStone stone{.w = Vector(objectives), .beta = p.at("beta").get<double>()};
-      for (int k = 0; k < objectives; ++k) stone.w[k] = w[static_cast<std::size_t>(k)];
+      const auto value = p.at("value").get<std::vector<double>>();
+      const auto threshold = p.at("threshold").get<std::vector<double>>();
+      if (value.size() > static_cast<std::size_t>(objectives) || threshold.size() > static_cast<std::size_t>(objectives))
+        in.fail("a value or threshold has too many entries");
+      SteppingStone stone{.w = from_list(w), .beta = p.at("beta").get<double>(), .value = from_list(value),
+                          .threshold = from_list(threshold)};
       WorldSpec shape{.objectives = std::vector<std::string>(static_cast<std::size_t>(objectives)),
                       .state_count = states, .action_count = actions};
       const double init_scalar = in.get<double>();

@@ -1,5 +1,8 @@
 #include "rpb/learning/learner.h"
 
+#include "rpb/learning/offline.h"
+#include "rpb/learning/rfpb.h"
+
 #include <fmt/format.h>
 
 #include <limits>
@@ -11,6 +14,9 @@ std::optional<Algorithm> parse_algorithm(std::string_view name) {
   if (name == "rpb") return Algorithm::kRpb;
   if (name == "sql") return Algorithm::kSql;
   if (name == "sql-keep") return Algorithm::kSqlKeep;
+  if (name == "ols") return Algorithm::kOls;
+  if (name == "tlo") return Algorithm::kTlo;
+  if (name == "rfpb") return Algorithm::kRfpb;
   return std::nullopt;
 }
 
@@ -19,6 +25,9 @@ std::string_view algorithm_name(Algorithm algorithm) {
     case Algorithm::kRpb: return "rpb";
     case Algorithm::kSql: return "sql";
     case Algorithm::kSqlKeep: return "sql-keep";
+    case Algorithm::kOls: return "ols";
+    case Algorithm::kTlo: return "tlo";
+    case Algorithm::kRfpb: return "rfpb";
   }
   return "?";
 }
@@ -30,7 +39,7 @@ std::string rpb_config_problem(const RpbConfig& c, int objectives) {
     return fmt::format("phi {} is beyond the largest {} distance two preferences can have ({:.4g})", c.phi,
                        distance_name(c.distance), largest);
   if (c.robustness == Robustness::kRegret && !c.optimal_return)
-    return "the regret metric needs the optimal policy's return from exact planning, which this build does not offer yet";
+    return "the regret metric needs the optimal policy's return (exact planning)";
   return {};
 }
 
@@ -50,6 +59,14 @@ int store_or_replace(CoverageSet& set, SteppingStone candidate, Distance kind, d
     return match;
   }
   return -1;
+}
+
+double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w, const WorldSpec& spec,
+                         const RpbConfig& rpb, const Layout* layout) {
+  if (recent.empty()) return -std::numeric_limits<double>::infinity();
+  RobustnessInputs inputs{.return_min = w.dot(spec.return_min), .return_max = w.dot(spec.return_max)};
+  if (kind == Robustness::kRegret && rpb.optimal_return && layout) inputs.optimal_return = rpb.optimal_return(w, *layout);
+  return robustness(kind, recent, inputs);
 }
 
 namespace {
@@ -99,6 +116,7 @@ class RpbLearner final : public Learner {
     w_ = w;
   }
   Episode episode(World& world, int start, Rng& rng) override {
+    layout_ = &world.layout();
     return learn_episode(world, start, table_, w_, sql_, rng);
   }
   CoverageSet finish(std::span<const double> recent) override {
@@ -108,13 +126,11 @@ class RpbLearner final : public Learner {
 
  private:
   void store(std::span<const double> recent) {
-    const RobustnessInputs inputs{.return_min = w_.dot(spec_.return_min),
-                                  .return_max = w_.dot(spec_.return_max),
-                                  .optimal_return = rpb_.optimal_return ? rpb_.optimal_return(w_) : std::nullopt};
-    const double beta = recent.empty() ? -std::numeric_limits<double>::infinity()
-                                       : robustness(rpb_.robustness, recent, inputs);
+    const double beta = policy_robustness(rpb_.robustness, recent, w_, spec_, rpb_, layout_);
     store_or_replace(set_, {.table = table_, .w = w_, .beta = beta}, rpb_.distance, rpb_.phi);
   }
+
+  const Layout* layout_ = nullptr;  // the layout of the world the last episode ran in
 
   WorldSpec spec_;
   SqlConfig sql_;
@@ -126,17 +142,19 @@ class RpbLearner final : public Learner {
 
 }  // namespace
 
-std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const SqlConfig& sql,
-                                      const RpbConfig& rpb) {
-  if (const std::string problem = sql_config_problem(sql); !problem.empty()) throw std::invalid_argument(problem);
+std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const LearnerConfig& config) {
+  if (const std::string problem = sql_config_problem(config.sql); !problem.empty()) throw std::invalid_argument(problem);
   switch (algorithm) {
-    case Algorithm::kSql: return std::make_unique<SqlLearner>(spec, sql, false);
-    case Algorithm::kSqlKeep: return std::make_unique<SqlLearner>(spec, sql, true);
+    case Algorithm::kSql: return std::make_unique<SqlLearner>(spec, config.sql, false);
+    case Algorithm::kSqlKeep: return std::make_unique<SqlLearner>(spec, config.sql, true);
     case Algorithm::kRpb: {
-      const std::string problem = rpb_config_problem(rpb, static_cast<int>(spec.objectives.size()));
+      const std::string problem = rpb_config_problem(config.rpb, static_cast<int>(spec.objectives.size()));
       if (!problem.empty()) throw std::invalid_argument(problem);
-      return std::make_unique<RpbLearner>(spec, sql, rpb);
+      return std::make_unique<RpbLearner>(spec, config.sql, config.rpb);
     }
+    case Algorithm::kOls: return make_ols_learner(spec, config);
+    case Algorithm::kTlo: return make_tlo_learner(spec, config);
+    case Algorithm::kRfpb: return make_rfpb_learner(spec, config);
   }
   throw std::invalid_argument("unknown algorithm");
 }

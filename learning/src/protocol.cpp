@@ -11,7 +11,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "rpb/learning/pareto.h"
+#include "rpb/learning/planning.h"
 #include "rpb/learning/preferences.h"
+#include "rpb/learning/offline.h"
 #include "rpb/worlds/rng.h"
 
 namespace rpb {
@@ -26,9 +29,26 @@ std::string run_config_problem(const RunConfig& c, const WorldSpec& spec) {
   if (c.window < 1 || c.window > c.episodes_per_preference)
     return fmt::format("the window must be 1 to {} episodes (the episodes per preference)", c.episodes_per_preference);
   if (const std::string p = sql_config_problem(c.sql); !p.empty()) return p;
-  if (c.algorithm == Algorithm::kRpb)
-    if (const std::string p = rpb_config_problem(c.rpb, objectives); !p.empty()) return p;
+  if (c.algorithm == Algorithm::kRpb) {
+    RpbConfig rpb = c.rpb;
+    if (!rpb.optimal_return) rpb.optimal_return = [](const Vector&, const Layout&) { return 0.0; };  // filled by the run
+    if (const std::string p = rpb_config_problem(rpb, objectives); !p.empty()) return p;
+  }
+  if (c.quality_episodes < 1) return "quality evaluation needs at least one episode";
+  if (c.hypervolume_reference && c.hypervolume_reference->size() != objectives)
+    return "the hypervolume reference point needs one value per objective";
   return {};
+}
+
+bool learns_coverage_set(Algorithm a) {
+  return a == Algorithm::kRpb || a == Algorithm::kRfpb || a == Algorithm::kOls || a == Algorithm::kTlo;
+}
+
+const std::vector<std::string>& quality_names() {
+  static const std::vector<std::string> names = {"hypervolume", "true_hypervolume", "expected_utility",
+                                                 "true_expected_utility", "max_utility_loss", "cardinality",
+                                                 "true_cardinality"};
+  return names;
 }
 
 namespace {
@@ -46,12 +66,57 @@ std::vector<double> tail_returns(const std::vector<EpisodeRecord>& episodes, std
   return out;
 }
 
+// The value vectors of a coverage set's policies, each evaluated greedily in `world`.
+std::vector<Vector> evaluate_set(World& world, const CoverageSet& set, const RunConfig& c, Rng& rng) {
+  std::vector<Vector> values;
+  for (const SteppingStone& p : set.policies)
+    values.push_back(evaluate_policy(world, [&](int s, Rng& r) { return stone_action(p, s, r); }, c.sql.gamma,
+                                     c.quality_episodes, rng));
+  return values;
+}
+
+Quality measure_quality(World& world, const CoverageSet& set, const RunConfig& c, Rng& rng) {
+  const WorldSpec& spec = world.spec();
+  const int objectives = static_cast<int>(spec.objectives.size());
+  std::vector<Vector> truth;
+  for (const CcsPoint& p : exact_ccs(world.layout(), c.sql.gamma)) truth.push_back(p.value);
+  std::vector<Vector> learned;
+  for (const Vector& v : evaluate_set(world, set, c, rng)) {  // distinct value vectors only
+    bool seen = false;
+    for (const Vector& u : learned) seen = seen || (u - v).cwiseAbs().maxCoeff() <= 1e-9 * (1 + v.cwiseAbs().maxCoeff());
+    if (!seen) learned.push_back(v);
+  }
+  const Vector reference = c.hypervolume_reference.value_or(spec.return_min);
+  const std::vector<Vector> weights = evaluation_weights(objectives, 101);
+  return Quality{.hypervolume = hypervolume(learned, reference),
+                 .true_hypervolume = hypervolume(truth, reference),
+                 .expected_utility = expected_utility(learned, weights),
+                 .true_expected_utility = expected_utility(truth, weights),
+                 .max_utility_loss = max_utility_loss(learned, truth, weights),
+                 .cardinality = static_cast<int>(learned.size()),
+                 .true_cardinality = static_cast<int>(truth.size())};
+}
+
 RunResult run_with_progress(const RunConfig& c, std::uint64_t seed, std::atomic<std::int64_t>* episodes_done) {
   auto world = make_world(c.world);
   const WorldSpec& spec = world->spec();
   if (const std::string problem = run_config_problem(c, spec); !problem.empty()) throw std::invalid_argument(problem);
-  auto learner = make_learner(c.algorithm, spec, c.sql, c.rpb);
+  LearnerConfig lc{.sql = c.sql, .rpb = c.rpb, .offline = c.offline, .rfpb = c.rfpb};
+  if (!lc.rpb.optimal_return) {
+    const double gamma = c.sql.gamma;
+    lc.rpb.optimal_return = [gamma](const Vector& w, const Layout& layout) { return plan(layout, w, gamma).scalarized; };
+  }
+  auto learner = make_learner(c.algorithm, spec, lc);
   Rng rng(derive_seed(seed, 1));
+  if (learner->has_offline_phase()) {
+    // The offline phase trains in a stationary copy of the run's world: same seed, same layout.
+    WorldOptions stationary = c.world;
+    stationary.relocation.every_episodes = 0;
+    auto offline = make_world(stationary);
+    offline->reset(derive_seed(seed, 0));
+    Rng offline_rng(derive_seed(seed, 2));
+    learner->prepare(*offline, offline_rng);
+  }
   RunResult result{.seed = seed};
   const auto per = static_cast<std::size_t>(c.episodes_per_preference);
   result.episodes.reserve(per * c.preferences.size());
@@ -73,6 +138,10 @@ RunResult run_with_progress(const RunConfig& c, std::uint64_t seed, std::atomic<
     if (p > 0) result.loss.push_back(result.gamma_c[p - 1] - result.gamma_l[p]);
   }
   result.coverage = learner->finish(tail_returns(result.episodes, result.episodes.size(), c.window));
+  if (c.quality && learns_coverage_set(c.algorithm)) {
+    Rng quality_rng(derive_seed(seed, 3));
+    result.quality = measure_quality(*world, result.coverage, c, quality_rng);
+  }
   return result;
 }
 
@@ -170,6 +239,17 @@ Summary summarize(const std::vector<RunResult>& runs) {
     means.push_back(r.loss.empty() ? 0.0 : sum / static_cast<double>(r.loss.size()));
   }
   s.mean_loss = stat(means);
+  if (runs.front().quality) {
+    std::vector<std::vector<double>> columns(quality_names().size());
+    for (const RunResult& r : runs) {
+      const Quality& q = *r.quality;
+      const double values[] = {q.hypervolume, q.true_hypervolume, q.expected_utility, q.true_expected_utility,
+                               q.max_utility_loss, static_cast<double>(q.cardinality), static_cast<double>(q.true_cardinality)};
+      for (std::size_t k = 0; k < columns.size(); ++k) columns[k].push_back(values[k]);
+    }
+    s.quality.emplace();
+    for (const auto& column : columns) s.quality->push_back(stat(column));
+  }
   return s;
 }
 

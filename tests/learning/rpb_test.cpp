@@ -47,7 +47,7 @@ TEST(StoreOrReplace, ComparesWithTheNearestPolicyWithinPhi) {
 // coverage set it ends with.
 CoverageSet script(const std::vector<double>& time_weights, double phi) {
   auto world = make_world({.name = "dst", .backend = Backend::kGrid});
-  auto learner = make_learner(Algorithm::kRpb, world->spec(), SqlConfig{}, RpbConfig{.phi = phi});
+  auto learner = make_learner(Algorithm::kRpb, world->spec(), LearnerConfig{.rpb = {.phi = phi}});
   Rng rng(1);
   int start = world->reset(1);
   std::vector<double> recent;
@@ -77,7 +77,7 @@ TEST(RpbLearner, SignificantChangesStoreOnePolicyPerRegion) {
 TEST(RpbLearner, ReturningToARegionBootstrapsFromItsStoredPolicy) {
   // A -> B -> A: on the second A the learner continues from A's stored table.
   auto world = make_world({.name = "dst", .backend = Backend::kGrid});
-  auto learner = make_learner(Algorithm::kRpb, world->spec(), SqlConfig{}, RpbConfig{.phi = 0.15});
+  auto learner = make_learner(Algorithm::kRpb, world->spec(), LearnerConfig{.rpb = {.phi = 0.15}});
   Rng rng(1);
   const Vector a{{0.2, 0.8}}, b{{0.9, 0.1}};
   int start = world->reset(1);

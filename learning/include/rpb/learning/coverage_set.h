@@ -5,7 +5,7 @@
 //   "RPBCS\r\n\x1a"  magic (8 bytes)
 //   u32 format version (kCoverageFormatVersion)
 //   u32 header length, then a JSON header: world, world_version, algorithm, states, actions,
-//       objectives, and per policy its preference w and robustness beta
+//       objectives, and per policy its preference w, robustness beta, value and threshold
 //   per policy: the table's initial values (1 + M doubles), u32 count of visited states, then
 //       for each visited state its index (u32) and its actions' Q (doubles) and Qv (M doubles each)
 //   u64 FNV-1a checksum of every byte before it.
@@ -28,8 +28,10 @@ inline constexpr std::uint32_t kCoverageFormatVersion = 1;
 /// One stored policy: its parameters, the preference it was learned for, and its robustness.
 struct SteppingStone {
   QTable table;
-  Vector w;
-  double beta = 0.0;
+  Vector w;           ///< The preference it was learned for (OLS: its corner weight).
+  double beta = 0.0;  ///< Robustness when it was stored (RPB, RFPB); 0 otherwise.
+  Vector value;       ///< Its evaluated value vector (OLS, TLO); empty when not evaluated.
+  Vector threshold;   ///< TLO's thresholds, one per objective but the last; empty otherwise.
   bool operator==(const SteppingStone&) const = default;
 };
 
@@ -42,6 +44,10 @@ struct CoverageSet {
 
   /// The index of the policy whose preference is nearest `w`, or -1 when empty.
   int nearest(const Vector& w, Distance kind) const;
+
+  /// The policy to follow for preference `w`: the best w . value where values are known (OLS,
+  /// TLO), else the nearest preference by Euclidean distance; -1 when empty.
+  int select(const Vector& w) const;
 
   bool operator==(const CoverageSet&) const = default;
 };

@@ -1,6 +1,7 @@
 // The algorithms of the paper's protocol behind one interface: SQ-L that re-initialises at each
-// preference change (`sql`), SQ-L that keeps its last policy (`sql-keep`), and Robust Policy
-// Bootstrapping (`rpb`, paper Algorithm 2).
+// preference change (`sql`), SQ-L that keeps its last policy (`sql-keep`), Robust Policy
+// Bootstrapping (`rpb`, paper Algorithm 2), and the comparison algorithms `ols`, `tlo` and
+// `rfpb` (offline.h, rfpb.h).
 //
 // The protocol tells a Learner when a preference begins, passing the scalarized returns of the
 // previous preference's last episodes (the window), and asks it for learning episodes; at the end
@@ -29,9 +30,9 @@
 namespace rpb {
 
 /// The algorithms a run can use.
-enum class Algorithm { kRpb, kSql, kSqlKeep };
+enum class Algorithm { kRpb, kSql, kSqlKeep, kOls, kTlo, kRfpb };
 
-/// Parses "rpb", "sql" or "sql-keep".
+/// Parses "rpb", "sql", "sql-keep", "ols", "tlo" or "rfpb".
 std::optional<Algorithm> parse_algorithm(std::string_view name);
 
 /// The name of an algorithm.
@@ -42,17 +43,57 @@ struct RpbConfig {
   Distance distance = Distance::kEuclidean;
   Robustness robustness = Robustness::kStability;
   double phi = 0.25;  ///< Preference significance threshold, in units of `distance`.
-  /// Mean return of the optimal policy for a preference; needed by the regret metric only.
-  std::function<std::optional<double>(const Vector& w)> optimal_return;
+  /// Mean return of the optimal policy for a preference on a layout; needed by regret only.
+  std::function<double(const Vector& w, const Layout& layout)> optimal_return;
 };
 
 /// Why an RPB config is invalid for `objectives` objectives, or empty.
 std::string rpb_config_problem(const RpbConfig& config, int objectives);
 
+/// How long an offline phase trains one policy: blocks of `block` learning episodes, each
+/// followed by `eval_episodes` greedy evaluation episodes; converged, once `min_episodes` have
+/// run, when the evaluated value changed by at most `tolerance` (relative) over `patience`
+/// blocks in a row, or after `max_episodes`.
+struct ConvergenceConfig {
+  int min_episodes = 800;  ///< The paper's budget per preference.
+  int block = 100;
+  int eval_episodes = 10;
+  int patience = 3;
+  double tolerance = 1e-3;
+  int max_episodes = 3000;
+};
+
+/// Parameters of the offline algorithms OLS and TLO.
+struct OfflineConfig {
+  ConvergenceConfig convergence;
+  bool learn_in_execution = false;  ///< Keep learning (SQ-L) from the chosen policy in execution.
+  double ols_epsilon = 1e-6;        ///< OLS's improvement threshold.
+  int ols_max_iterations = 30;      ///< Solver calls of OLS at most.
+  int tlo_thresholds = 6;           ///< Thresholds of TLO's offline phase.
+};
+
+/// Parameters of RFPB (rfpb.h).
+struct RfpbConfig {
+  int regions = 5;  ///< Fuzzy regions along each objective's weight.
+  Robustness robustness = Robustness::kStability;
+};
+
+/// Everything a learner may need.
+struct LearnerConfig {
+  SqlConfig sql;
+  RpbConfig rpb;
+  OfflineConfig offline;
+  RfpbConfig rfpb;
+};
+
 /// An algorithm of the protocol.
 class Learner {
  public:
   virtual ~Learner() = default;
+  /// Whether the algorithm has an offline phase (OLS, TLO) to run before the schedule.
+  virtual bool has_offline_phase() const { return false; }
+  /// Runs the offline phase in `world` (a stationary copy of the run's world, already reset).
+  virtual void prepare(World& world, Rng& rng) { (void)world, (void)rng; }
   /// A preference begins; `recent` holds the scalarized returns (under the previous preference)
   /// of the previous preference's last episodes, empty for the first preference.
   virtual void begin_preference(const Vector& w, std::span<const double> recent) = 0;
@@ -62,9 +103,12 @@ class Learner {
   virtual CoverageSet finish(std::span<const double> recent) = 0;
 };
 
-/// Builds a learner for a world.
-std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const SqlConfig& sql,
-                                      const RpbConfig& rpb);
+/// Builds a learner for a world. Throws std::invalid_argument for an invalid config.
+std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const LearnerConfig& config);
+
+/// The robustness of a policy whose last episodes under `w` returned `recent` (RPB, RFPB).
+double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w, const WorldSpec& spec,
+                         const RpbConfig& rpb, const Layout* layout);
 
 /// The store-or-replace step of RPB (Algorithm 2, lines 3-8) on a coverage set: `candidate` is
 /// the policy of the region just left. Returns the index it was stored at, or -1 if not stored.

@@ -6,7 +6,7 @@
 //   number of objectives, by slicing);
 // - expected utility: the mean over a set of weights of max_{v in S} w . v;
 // - maximum utility loss: the largest max_{c in C} w . c - max_{v in S} w . v over those weights;
-// - cardinality: |S|.
+// - cardinality: |S|, the number of distinct value vectors.
 #pragma once
 
 #include <vector>

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,25 @@ struct RunConfig {
   Algorithm algorithm = Algorithm::kRpb;
   SqlConfig sql;
   RpbConfig rpb;
+  OfflineConfig offline;
+  RfpbConfig rfpb;
   std::vector<Vector> preferences;   ///< The schedule, in order.
   int episodes_per_preference = 800;
   int window = 50;                   ///< Episodes averaged for Gamma_c and Gamma_l.
+  bool quality = true;               ///< Measure coverage-set quality against the exact CCS.
+  int quality_episodes = 10;         ///< Evaluation episodes per stored policy.
+  std::optional<Vector> hypervolume_reference;  ///< Default: the world's return_min.
+};
+
+/// The quality of a run's coverage set against the exact CCS of the run's final layout.
+struct Quality {
+  double hypervolume = 0;
+  double true_hypervolume = 0;  ///< Of the exact CCS, with the same reference point.
+  double expected_utility = 0;
+  double true_expected_utility = 0;
+  double max_utility_loss = 0;
+  int cardinality = 0;
+  int true_cardinality = 0;
 };
 
 /// Why a run config is invalid for a world, or empty.
@@ -50,6 +67,7 @@ struct RunResult {
   std::vector<double> gamma_l;  ///< Per preference.
   std::vector<double> loss;     ///< Per change k = 1 .. P-1: gamma_c[k-1] - gamma_l[k].
   CoverageSet coverage;         ///< RPB's coverage set, or SQ-L's final policy.
+  std::optional<Quality> quality;  ///< For algorithms that learn a coverage set.
 };
 
 /// Runs one run from `seed`.
@@ -83,7 +101,14 @@ struct Summary {
   std::vector<Stat> gamma_l;  ///< Per preference, over runs.
   std::vector<Stat> loss;     ///< Per change, over runs.
   Stat mean_loss;             ///< Over runs, of each run's mean loss over its changes.
+  std::optional<std::vector<Stat>> quality;  ///< Over runs, in the order of Quality's fields.
 };
+
+/// Whether an algorithm learns a coverage set (rather than one policy).
+bool learns_coverage_set(Algorithm algorithm);
+
+/// The names of Quality's fields, in order.
+const std::vector<std::string>& quality_names();
 
 /// Summarises a run set.
 Summary summarize(const std::vector<RunResult>& runs);

@@ -1,0 +1,131 @@
+#include "rpb/learning/rfpb.h"
+
+#include <cmath>
+#include <functional>
+#include <optional>
+
+namespace rpb {
+
+std::vector<Vector> fuzzy_centres(int objectives, int regions) {
+  // Every weight vector with entries in {0, 1/(K-1), ..., 1} that sums to 1.
+  std::vector<Vector> centres;
+  const int steps = regions - 1;
+  std::vector<int> parts(static_cast<std::size_t>(objectives), 0);
+  std::function<void(int, int)> fill = [&](int k, int left) {
+    if (k == objectives - 1) {
+      parts[static_cast<std::size_t>(k)] = left;
+      Vector c(objectives);
+      for (int m = 0; m < objectives; ++m) c[m] = static_cast<double>(parts[static_cast<std::size_t>(m)]) / steps;
+      centres.push_back(c);
+      return;
+    }
+    for (int p = left; p >= 0; --p) {
+      parts[static_cast<std::size_t>(k)] = p;
+      fill(k + 1, left - p);
+    }
+  };
+  fill(0, steps);
+  return centres;
+}
+
+std::vector<double> fuzzy_memberships(const Vector& w, const std::vector<Vector>& centres, int regions) {
+  // With two objectives the L1 distance between neighbouring centres is 2 / (K - 1): hats of that
+  // half-width are the triangular partition of unity described in the header.
+  const double width = 2.0 / (regions - 1);
+  std::vector<double> mu;
+  double sum = 0;
+  for (const Vector& c : centres) {
+    const double m = std::max(0.0, 1.0 - (w - c).cwiseAbs().sum() / width);
+    mu.push_back(m);
+    sum += m;
+  }
+  for (double& m : mu) m = sum > 0 ? m / sum : 0.0;
+  return mu;
+}
+
+namespace {
+
+class RfpbLearner final : public Learner {
+ public:
+  RfpbLearner(const WorldSpec& spec, const LearnerConfig& config)
+      : spec_(spec), config_(config),
+        centres_(fuzzy_centres(static_cast<int>(spec.objectives.size()), config.rfpb.regions)),
+        stored_(centres_.size()) {}
+
+  void begin_preference(const Vector& w, std::span<const double> recent) override {
+    if (table_.q.empty()) {
+      table_ = initial_table(spec_, w);
+    } else {
+      store(recent);
+      blend(w);
+    }
+    w_ = w;
+  }
+
+  Episode episode(World& world, int start, Rng& rng) override {
+    layout_ = &world.layout();
+    return learn_episode(world, start, table_, w_, config_.sql, rng);
+  }
+
+  CoverageSet finish(std::span<const double> recent) override {
+    store(recent);
+    CoverageSet set{.world = spec_.name, .world_version = spec_.version, .algorithm = "rfpb"};
+    for (const auto& s : stored_)
+      if (s) set.policies.push_back(*s);
+    return set;
+  }
+
+ private:
+  void store(std::span<const double> recent) {
+    const std::vector<double> mu = fuzzy_memberships(w_, centres_, config_.rfpb.regions);
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < mu.size(); ++i)
+      if (mu[i] > mu[k]) k = i;
+    const double beta = policy_robustness(config_.rfpb.robustness, recent, w_, spec_, config_.rpb, layout_);
+    if (!stored_[k] || beta > stored_[k]->beta) stored_[k] = SteppingStone{.table = table_, .w = w_, .beta = beta};
+  }
+
+  void blend(const Vector& w) {
+    const std::vector<double> mu = fuzzy_memberships(w, centres_, config_.rfpb.regions);
+    double total = 0;
+    for (std::size_t k = 0; k < mu.size(); ++k)
+      if (stored_[k] && mu[k] > 0) total += mu[k];
+    if (total == 0) return;
+    QTable out = table_;
+    std::fill(out.q.begin(), out.q.end(), 0.0);
+    std::fill(out.qv.begin(), out.qv.end(), 0.0);
+    std::fill(out.visited.begin(), out.visited.end(), 0);
+    out.init_scalar = 0;
+    out.init_vector = Vector::Zero(out.objectives);
+    for (std::size_t k = 0; k < mu.size(); ++k) {
+      if (!stored_[k] || mu[k] == 0) continue;
+      const QTable& t = stored_[k]->table;
+      const double share = mu[k] / total;
+      for (std::size_t e = 0; e < out.q.size(); ++e) out.q[e] += share * t.q[e];
+      for (std::size_t e = 0; e < out.qv.size(); ++e) out.qv[e] += share * t.qv[e];
+      for (std::size_t s = 0; s < out.visited.size(); ++s) out.visited[s] |= t.visited[s];
+      out.init_scalar += share * t.init_scalar;
+      out.init_vector += share * t.init_vector;
+    }
+    table_ = std::move(out);
+  }
+
+  WorldSpec spec_;
+  LearnerConfig config_;
+  std::vector<Vector> centres_;
+  std::vector<std::optional<SteppingStone>> stored_;
+  QTable table_;
+  Vector w_;
+  const Layout* layout_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Learner> make_rfpb_learner(const WorldSpec& spec, const LearnerConfig& config) {
+  if (config.rfpb.regions < 2) throw std::invalid_argument("RFPB needs at least two fuzzy regions");
+  if (config.rfpb.robustness == Robustness::kRegret && !config.rpb.optimal_return)
+    throw std::invalid_argument("the regret metric needs the optimal policy's return (exact planning)");
+  return std::make_unique<RfpbLearner>(spec, config);
+}
+
+}  // namespace rpb
