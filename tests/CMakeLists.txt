@@ -2,6 +2,11 @@ include(GoogleTest)
 add_executable(rpb_tests
   learning/coverage_set_test.cpp
   learning/distance_test.cpp
+  learning/ols_test.cpp
+  learning/pareto_test.cpp
+  learning/planning_test.cpp
+  learning/rfpb_test.cpp
+  learning/tlo_test.cpp
   learning/preferences_test.cpp
   learning/protocol_test.cpp
   learning/robustness_test.cpp

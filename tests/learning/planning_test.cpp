@@ -1,0 +1,91 @@
+// Exact planning and the exact CCS against known answers: the published Deep Sea Treasure fronts,
+// and small hand-computed layouts with fire, a detour, and victims that may die.
+#include "rpb/learning/planning.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rpb/learning/pareto.h"
+#include "rpb/worlds/map_file.h"
+
+namespace rpb {
+namespace {
+
+constexpr double kTolerance = 1e-9;
+constexpr double kSteps[10] = {1, 3, 5, 7, 8, 9, 13, 14, 17, 19};
+constexpr double kConvex[10] = {0.7, 8.2, 11.5, 14.0, 15.1, 16.1, 19.6, 20.3, 22.4, 23.7};
+
+TEST(ExactCcs, DeepSeaTreasureHasOnlyTheTwoEndsOfItsFront) {
+  const auto ccs = exact_ccs(canonical_layout("dst"), 1.0);
+  ASSERT_EQ(ccs.size(), 2u);
+  EXPECT_EQ(ccs[0].value, (Vector{{-19.0, 124.0}}));
+  EXPECT_EQ(ccs[1].value, (Vector{{-1.0, 1.0}}));
+  // 124 in 19 steps is optimal up to w_time = 123 / 141.
+  EXPECT_NEAR(ccs[0].weight_from[0], 0.0, kTolerance);
+  EXPECT_NEAR(ccs[0].weight_to[0], 123.0 / 141.0, kTolerance);
+  EXPECT_NEAR(ccs[1].weight_from[0], 123.0 / 141.0, kTolerance);
+  EXPECT_NEAR(ccs[1].weight_to[0], 1.0, kTolerance);
+}
+
+TEST(ExactCcs, ConvexDeepSeaTreasureDiscountedHasAllTenPoints) {
+  const double g = 0.99;
+  const auto ccs = exact_ccs(canonical_layout("dst-convex"), g);
+  ASSERT_EQ(ccs.size(), 10u);
+  // Ordered by increasing time weight: from the deepest treasure to the nearest.
+  for (int k = 0; k < 10; ++k) {
+    const int t = 9 - k;
+    const double n = kSteps[t];
+    EXPECT_NEAR(ccs[static_cast<std::size_t>(k)].value[0], -(1 - std::pow(g, n)) / (1 - g), 1e-9) << t;
+    EXPECT_NEAR(ccs[static_cast<std::size_t>(k)].value[1], std::pow(g, n - 1) * kConvex[t], 1e-9) << t;
+  }
+}
+
+TEST(ExactCcs, ConvexDeepSeaTreasureUndiscountedIsTheMinimalNine) {
+  // (20.3, 14) lies exactly on the segment between (19.6, 13) and (22.4, 17).
+  const auto ccs = exact_ccs(canonical_layout("dst-convex"), 1.0);
+  ASSERT_EQ(ccs.size(), 9u);
+  for (const auto& p : ccs) EXPECT_NE(p.value, (Vector{{-14.0, 20.3}}));
+  EXPECT_EQ(ccs.front().value, (Vector{{-19.0, 23.7}}));
+  EXPECT_EQ(ccs.back().value, (Vector{{-1.0, 0.7}}));
+}
+
+TEST(Planning, FireOrDetourDependsOnTheWeight) {
+  // Through the fire: 2 steps and -5; around it: 4 steps.
+  const Layout l = parse_map("world sar\nmap\nSFV\n...\nend\n", "fire");
+  const Plan careful = plan(l, Vector{{0.5, 0.5}}, 1.0);
+  EXPECT_NEAR(careful.value[0], 0.0, kTolerance);
+  EXPECT_NEAR(careful.value[1], -4.0, kTolerance);
+  const Plan hasty = plan(l, Vector{{0.1, 0.9}}, 1.0);
+  EXPECT_NEAR(hasty.value[0], -5.0, kTolerance);
+  EXPECT_NEAR(hasty.value[1], -2.0, kTolerance);
+  EXPECT_NEAR(hasty.scalarized, 0.1 * -5 + 0.9 * -2, kTolerance);
+}
+
+TEST(Planning, DeathTimesAreUniformOverTheDocumentedRange) {
+  // A victim 31 steps down a corridor: rescued at 31 if its death time is >= 31 (70 of 76 equally
+  // likely times), else the episode ends when it dies at 25..30. E[time] = -(165 + 31 * 70) / 76.
+  std::string row0 = "S" + std::string(30, '.') + "V";
+  const Layout l = parse_map("world sar\nmap\n" + row0 + "\n" + std::string(32, '#') + "\nend\n", "corridor");
+  const Plan p = plan(l, Vector{{0.5, 0.5}}, 1.0);
+  EXPECT_NEAR(p.value[1], -(165.0 + 31.0 * 70.0) / 76.0, 1e-9);
+  EXPECT_NEAR(p.value[0], 0.0, kTolerance);
+}
+
+TEST(Planning, ResourceGatheringHasASafeRouteToBothResources) {
+  const Plan p = plan(canonical_layout("rg"), Vector{{0.5, 0.5}}, 1.0);
+  EXPECT_NEAR(p.value[0], 2.0, kTolerance);
+  EXPECT_NEAR(p.value[1], 0.0, kTolerance);
+}
+
+TEST(Planning, AttackRiskIsPricedByTheModel) {
+  // Home at the bottom, gold behind a fixed enemy in a one-cell-wide corridor: every route
+  // touches the enemy once on the way up and once on the way back. P(no attack) = 0.9^2.
+  const Layout l = parse_map("world rg\nmap\n#G#\n#E#\n#H#\nend\n", "corridor");
+  const Plan p = plan(l, Vector{{0.5, 0.5}}, 1.0);
+  EXPECT_NEAR(p.value[0], 0.81, 1e-12);
+  EXPECT_NEAR(p.value[1], -(0.1 + 0.9 * 0.1), 1e-12);
+}
+
+}  // namespace
+}  // namespace rpb
