@@ -95,13 +95,29 @@ expect_error "phi beyond the largest cosine distance" "phi 1.2 is beyond the lar
 expect_error "unknown algorithm" "unknown algorithm 'dqn'" run --world dst --algo dqn --out "$tmp/e6"
 expect_error "unknown distance" "unknown distance 'chebyshev'" run --world dst --distance chebyshev --out "$tmp/e7"
 expect_error "unknown robustness" "unknown robustness metric 'sharpe'" run --world dst --robustness sharpe --out "$tmp/e8"
-expect_error "regret needs exact planning" "regret metric needs the optimal" run --world dst --robustness regret --out "$tmp/e9"
 expect_error "zero episodes" "--episodes-per-pref: must be a whole number >= 1" run --world dst --episodes-per-pref 0 --out "$tmp/e10"
 expect_error "window beyond the episodes" "window must be 1 to 40" run --world dst --episodes-per-pref 40 --out "$tmp/e11"
 expect_error "missing --out" "out" run --world dst
 expect_error "existing run kept" "already holds a run" run --world dst --backend grid --episodes-per-pref 60 --out "$tmp/j1"
 cmp -s "$tmp/j1/summary.json" "$tmp/j2/summary.json" && pass || fail "a refused run changed the existing summary"
-for d in e1 e2 e3 e4 e5 e6 e7 e8 e9 e10 e11; do [ -e "$tmp/$d/summary.json" ] && fail "$d left a summary"; done; pass
+for d in e1 e2 e3 e4 e5 e6 e7 e8 e10 e11; do [ -e "$tmp/$d/summary.json" ] && fail "$d left a summary"; done; pass
+
+# pareto prints the exact CCS.
+out=$("$rpb" pareto --world dst) || fail "pareto exited non-zero"
+[ "$(echo "$out" | head -1)" = "time,treasure,w_time_from,w_time_to" ] && pass || fail "pareto header: $out"
+[ "$(echo "$out" | wc -l)" -eq 3 ] && pass || fail "dst CCS should have two points: $out"
+[ "$("$rpb" pareto --world dst-convex --gamma 0.99 | wc -l)" -eq 11 ] && pass || fail "dst-convex gamma 0.99 should have ten points"
+expect_error "pareto gamma out of range" "--gamma: must be a number in \[0, 1\]" pareto --world dst --gamma 1.5
+
+# The comparison algorithms run through the same command, deterministic for any --jobs.
+for algo in ols tlo rfpb; do
+  "$rpb" run --world dst --backend grid --algo "$algo" --runs 2 --episodes-per-pref 60 --max-offline-episodes 1000 --jobs 1 --out "$tmp/$algo-1" >/dev/null 2>&1 || fail "$algo --jobs 1"
+  "$rpb" run --world dst --backend grid --algo "$algo" --runs 2 --episodes-per-pref 60 --max-offline-episodes 1000 --jobs 2 --out "$tmp/$algo-2" >/dev/null 2>&1 || fail "$algo --jobs 2"
+  cmp -s "$tmp/$algo-1/summary.json" "$tmp/$algo-2/summary.json" && cmp -s "$tmp/$algo-1/episodes.csv" "$tmp/$algo-2/episodes.csv" && pass || fail "$algo differs between --jobs 1 and 2"
+  python3 -c 'import json,sys; q=json.load(open(sys.argv[1]))["coverage_quality"]; assert q["true_cardinality"]["mean"] == 2' "$tmp/$algo-1/summary.json" && pass || fail "$algo summary has no coverage quality"
+done
+"$rpb" run --world dst --backend grid --robustness regret --runs 1 --episodes-per-pref 60 --out "$tmp/regret" >/dev/null 2>&1 && pass || fail "rpb with the regret metric"
+expect_error "unknown execution mode" "unknown execution mode 'online'" run --world dst --algo ols --execution online --out "$tmp/e12"
 
 # An interrupted run leaves no file that looks whole.
 "$rpb" run --world sar --runs 50 --jobs 1 --out "$tmp/killed" >/dev/null 2>&1 &
