@@ -38,6 +38,7 @@ target_link_libraries(rpb_bullet INTERFACE ${BULLET_LIBRARIES})
 add_subdirectory(physics)
 add_subdirectory(worlds)
 add_subdirectory(learning)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 if(RPB_BUILD_TESTS)

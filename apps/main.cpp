@@ -11,6 +11,7 @@
 
 #include "cli_options.h"
 #include "output.h"
+#include "render_command.h"
 #include "run_command.h"
 #include "rpb/learning/pareto.h"
 #include "rpb/worlds/map_file.h"
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
   pareto->add_option("--out", pareto_out, "CSV file to write (default: stdout)");
 
   const auto run = rpb::app::add_run_command(app);
+  const auto render = rpb::app::add_render_command(app);
 
   try {
     app.parse(argc, argv);
@@ -104,6 +106,7 @@ int main(int argc, char** argv) {
   try {
     if (worlds->parsed()) return run_worlds(worlds_json);
     if (const int rc = run(); rc >= 0) return rc;
+    if (const int rc = render(); rc >= 0) return rc;
     if (pareto->parsed()) {
       const auto world = rpb::make_world({.name = pareto_world, .backend = rpb::Backend::kGrid,
                                           .layout = pareto_map.empty() ? std::nullopt

@@ -28,6 +28,7 @@ struct RunArgs {
   std::string robustness = "stability";
   int window = 50;
   SqlConfig sql;
+  double gamma = -1;  // -1: the world's default
   std::uint64_t seed = 0;
   int jobs = 0;  // 0: all cores
   std::string out;
@@ -130,7 +131,9 @@ nlohmann::ordered_json summary_json(const RunArgs& a, const RunConfig& c, const 
 
 int execute(RunArgs& a) {
   namespace fs = std::filesystem;
-  RunConfig config{.world = world_options(a.world), .sql = a.sql, .episodes_per_preference = a.episodes_per_pref,
+  SqlConfig sql = a.sql;
+  sql.gamma = a.gamma >= 0 ? a.gamma : default_gamma(a.world.world);
+  RunConfig config{.world = world_options(a.world), .sql = sql, .episodes_per_preference = a.episodes_per_pref,
                    .window = a.window, .quality = !a.no_quality};
   if (a.execution != "fixed" && a.execution != "learn")
     throw std::invalid_argument(fmt::format("unknown execution mode '{}' (expected fixed or learn)", a.execution));
@@ -217,7 +220,7 @@ std::function<int()> add_run_command(CLI::App& app) {
   cmd->add_option("--robustness", args->robustness, "RPB robustness: stability, iod, cv, entropy or regret")->capture_default_str();
   cmd->add_option("--window", args->window, "Episodes averaged for Gamma_c and Gamma_l")->check(kPositiveCount)->capture_default_str();
   cmd->add_option("--alpha", args->sql.alpha, "SQ-L learning rate")->check(kFraction)->capture_default_str();
-  cmd->add_option("--gamma", args->sql.gamma, "SQ-L discount")->check(kUnitInterval)->capture_default_str();
+  cmd->add_option("--gamma", args->gamma, "Discount (default: 1, and 0.95 on rg)")->check(kUnitInterval);
   cmd->add_option("--epsilon", args->sql.epsilon, "SQ-L exploration rate")->check(kUnitInterval)->capture_default_str();
   cmd->add_option("--seed", args->seed, "Base seed of the run set")->check(kCount)->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")->check(kPositiveCount);

@@ -5,6 +5,8 @@
 
 namespace rpb {
 
+double default_gamma(const std::string& world) { return world == "rg" ? 0.95 : 1.0; }
+
 std::string sql_config_problem(const SqlConfig& c) {
   if (!(c.alpha > 0 && c.alpha <= 1)) return "alpha must be in (0, 1]";
   if (!(c.gamma >= 0 && c.gamma <= 1)) return "gamma must be in [0, 1]";

@@ -49,21 +49,9 @@ class Environment final : public World {
     return rules_.begin(layout_, rng_);
   }
 
-  StepResult step(int action) override {
-    assert(running_ && "step() called before reset() or after the episode ended");
-    assert(action >= 0 && action < kActionCount && "action out of range");
-    const Move move = motion_.move(action, step_);
-    ++step_;
-    Outcome out = rules_.apply(move, step_, rng_);
-    if (out.teleport >= 0) motion_.place(out.teleport, step_);
-    assert(out.reward.allFinite() && "reward is not finite");
-    StepResult result{.state = out.state,
-                      .reward = out.reward,
-                      .terminated = out.terminated,
-                      .truncated = !out.terminated && step_ >= spec_.step_limit};
-    running_ = !result.terminated && !result.truncated;
-    return result;
-  }
+  StepResult step(int action) override { return advance(action, nullptr); }
+
+  StepResult step_observed(int action, const TickObserver& observer) override { return advance(action, &observer); }
 
   void teleport(int cell) override { motion_.place(cell, step_); }
 
@@ -101,6 +89,22 @@ class Environment final : public World {
   }
 
  private:
+  StepResult advance(int action, const TickObserver* observer) {
+    assert(running_ && "step() called before reset() or after the episode ended");
+    assert(action >= 0 && action < kActionCount && "action out of range");
+    const Move move = motion_.move(action, step_, observer);
+    ++step_;
+    Outcome out = rules_.apply(move, step_, rng_);
+    if (out.teleport >= 0) motion_.place(out.teleport, step_);
+    assert(out.reward.allFinite() && "reward is not finite");
+    StepResult result{.state = out.state,
+                      .reward = out.reward,
+                      .terminated = out.terminated,
+                      .truncated = !out.terminated && step_ >= spec_.step_limit};
+    running_ = !result.terminated && !result.truncated;
+    return result;
+  }
+
   static BodyKind body_kind(ItemKind kind) {
     switch (kind) {
       case ItemKind::kFire: return BodyKind::kFire;

@@ -26,9 +26,10 @@ void GridMotion::load(const Layout& layout) {
 
 void GridMotion::place(int cell, std::int64_t) { cell_ = cell; }
 
-Move GridMotion::move(int action, std::int64_t step) {
+Move GridMotion::move(int action, std::int64_t step, const TickObserver* observer) {
   const int from = cell_;
   cell_ = next_[static_cast<std::size_t>(from * kActionCount + action)];
+  if (observer) (*observer)(1.0, agent_position());
   std::uint64_t touched = static_mask_[static_cast<std::size_t>(cell_)];
   for (const int i : moving_)
     if (item_cell_at(layout_->items[static_cast<std::size_t>(i)], step + 1) == cell_)
@@ -82,7 +83,7 @@ void BulletMotion::place(int cell, std::int64_t step) {
   move_hazards(static_cast<double>(step));
 }
 
-Move BulletMotion::move(int action, std::int64_t step) {
+Move BulletMotion::move(int action, std::int64_t step, const TickObserver* observer) {
   static constexpr double kDirection[kActionCount][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   const int from = cell_;
   const Point origin = cell_center(*layout_, from);
@@ -101,6 +102,7 @@ Move BulletMotion::move(int action, std::int64_t step) {
     scene_->set_agent_velocity({vx, vy, 0});
     const std::uint64_t contacts = scene_->step();
     (i == 0 ? initial : during) |= contacts;
+    if (observer) (*observer)(static_cast<double>(i + 1) / ticks, agent_position());
   }
   move_hazards(static_cast<double>(step + 1));
   const std::uint64_t final_contacts = scene_->touching();

@@ -25,7 +25,7 @@ class GridMotion {
   explicit GridMotion(const PhysicsSettings&) {}
   void load(const Layout& layout);
   void place(int cell, std::int64_t step);
-  Move move(int action, std::int64_t step);
+  Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const { return cell_center(*layout_, cell_); }
   Point item_position(const Item& item, std::int64_t step) const {
     return cell_center(*layout_, item_cell_at(item, step));
@@ -45,7 +45,7 @@ class BulletMotion {
   explicit BulletMotion(const PhysicsSettings& settings) : settings_(settings) {}
   void load(const Layout& layout);
   void place(int cell, std::int64_t step);
-  Move move(int action, std::int64_t step);
+  Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const;
   Point item_position(const Item& item, std::int64_t step) const {
     return item_position_at(*layout_, item, static_cast<double>(step));

@@ -27,6 +27,11 @@ struct SqlConfig {
   double epsilon = 0.1;  ///< Probability of a uniformly random action.
 };
 
+/// The discount rpb uses for a world unless told otherwise: 1 (the paper's fronts are
+/// undiscounted), except 0.95 for rg, where no objective counts time, so that with gamma 1
+/// circling forever would cost nothing and an optimistic learner could settle on it.
+double default_gamma(const std::string& world);
+
 /// Why a config is invalid, or empty.
 std::string sql_config_problem(const SqlConfig& config);
 

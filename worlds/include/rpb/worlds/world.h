@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -75,6 +76,10 @@ struct Snapshot {
   std::vector<Body> bodies;
 };
 
+/// Called during an action with the fraction of the action elapsed, in (0, 1], and the agent's
+/// centre then (metres): once per physics tick on the Bullet backend, once at the end on the grid.
+using TickObserver = std::function<void(double fraction, Point agent)>;
+
 /// The interface of every world.
 class World {
  public:
@@ -85,6 +90,8 @@ class World {
   virtual int reset(std::optional<std::uint64_t> seed = std::nullopt) = 0;
   /// Takes one action (0 .. action_count - 1) in a running episode.
   virtual StepResult step(int action) = 0;
+  /// The same, reporting the agent's motion during the action (for rendering).
+  virtual StepResult step_observed(int action, const TickObserver& observer) = 0;
   /// The current scene, for rendering.
   virtual Snapshot snapshot() const = 0;
   /// The layout in force now (it changes on relocation).

@@ -1,0 +1,127 @@
+#include "render_command.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli_options.h"
+#include "rpb/learning/coverage_set.h"
+#include "rpb/learning/offline.h"
+#include "rpb/learning/preferences.h"
+#include "rpb/learning/protocol.h"
+#include "rpb/render/episode_video.h"
+
+namespace rpb::app {
+namespace {
+
+struct RenderArgs {
+  WorldArgs world;
+  std::string policy;
+  std::string algo;
+  int train_episodes = 800;
+  std::string pref;
+  int episodes = 1;
+  std::uint64_t seed = 0;
+  int width = 640;
+  int height = 480;
+  double fps = 30;
+  std::string out;
+  std::string frames;
+};
+
+Vector parse_pref(const std::string& text, int objectives) {
+  if (text.empty()) return paper_preferences().front();
+  std::vector<double> values;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::size_t used = 0;
+    double v = NAN;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty()) throw std::invalid_argument(fmt::format("--pref: '{}' is not a number", item));
+    values.push_back(v);
+  }
+  if (values.size() > static_cast<std::size_t>(kMaxObjectives))
+    throw std::invalid_argument(fmt::format("--pref has {} weights; the world has {} objectives", values.size(), objectives));
+  Vector w(static_cast<Eigen::Index>(values.size()));
+  for (std::size_t k = 0; k < values.size(); ++k) w[static_cast<Eigen::Index>(k)] = values[k];
+  if (const std::string problem = preference_problem(w, objectives); !problem.empty())
+    throw std::invalid_argument(fmt::format("--pref {}", problem));
+  return w;
+}
+
+int execute(const RenderArgs& a) {
+  const WorldOptions options = world_options(a.world);
+  auto world = make_world(options);
+  const WorldSpec& spec = world->spec();
+  const Vector w = parse_pref(a.pref, static_cast<int>(spec.objectives.size()));
+  if (!a.policy.empty() && !a.algo.empty()) throw std::invalid_argument("give --policy or --algo, not both");
+
+  render::EpisodeJob job{.preference = w, .episodes = a.episodes, .seed = a.seed,
+                         .action_seconds = options.physics.action_seconds};
+  auto stone = std::make_shared<SteppingStone>();
+  if (!a.policy.empty() || !a.algo.empty()) {
+    CoverageSet set;
+    if (!a.policy.empty()) {
+      set = read_coverage_set(a.policy);
+      job.algorithm = set.algorithm;
+    } else {
+      const auto algorithm = parse_algorithm(a.algo);
+      if (!algorithm) throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected rpb, sql, sql-keep, ols, tlo or rfpb)", a.algo));
+      RunConfig config{.world = options, .algorithm = *algorithm, .sql = {.gamma = default_gamma(spec.name)}, .preferences = {w},
+                       .episodes_per_preference = a.train_episodes, .window = std::min(50, a.train_episodes),
+                       .quality = false};
+      std::fprintf(stderr, "rpb render: training %s for %d episodes...\n", a.algo.c_str(), a.train_episodes);
+      set = run_once(config, a.seed).coverage;
+      job.algorithm = a.algo;
+    }
+    if (set.world != spec.name)
+      throw std::invalid_argument(fmt::format("the policy file is for world '{}', not '{}'", set.world, spec.name));
+    const int chosen = set.select(w);
+    if (chosen < 0) throw std::invalid_argument("the policy file holds no policy");
+    *stone = set.policies[static_cast<std::size_t>(chosen)];
+    if (stone->table.states != spec.state_count || stone->table.actions != spec.action_count)
+      throw std::invalid_argument(fmt::format("the policy has {} states and {} actions; this layout of '{}' has {} and {}",
+                                              stone->table.states, stone->table.actions, spec.name, spec.state_count,
+                                              spec.action_count));
+    job.policy = [stone](int s, Rng& rng) { return stone_action(*stone, s, rng); };
+  } else {
+    const auto actions = static_cast<std::uint32_t>(spec.action_count);
+    job.policy = [actions](int, Rng& rng) { return static_cast<int>(rng.below(actions)); };
+  }
+  const render::VideoResult r = render::film(*world, job, {.width = a.width, .height = a.height, .fps = a.fps,
+                                                           .out = a.out, .frames_dir = a.frames});
+  if (r.path != a.out) std::fprintf(stderr, "rpb render: no H.264 encoder opened; wrote Motion-JPEG to %s instead\n", r.path.c_str());
+  std::printf("wrote %s (%s, %d frames, %dx%d at %g fps) in %.2f s: %.0f frames/s [%s]\n", r.path.c_str(), r.codec.c_str(),
+              r.frames, a.width, a.height, a.fps, r.seconds, r.frames / r.seconds, r.gl_renderer.c_str());
+  if (!a.frames.empty()) std::printf("frames in %s/frame-NNNNNN.png\n", a.frames.c_str());
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "Film episodes of a policy as an MP4 video (OSMesa + OpenCV)");
+  add_world_options(*cmd, args->world);
+  cmd->add_option("--policy", args->policy, "A coverage set or policy file written by rpb run (policies/run-NNN.rpbcs)");
+  cmd->add_option("--algo", args->algo, "Train this algorithm first instead: rpb, sql, sql-keep, ols, tlo or rfpb");
+  cmd->add_option("--train-episodes", args->train_episodes, "Training episodes with --algo")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--pref", args->pref, "Preference W1,W2 (default: the paper's first, 0.66,0.34)");
+  cmd->add_option("--episodes", args->episodes, "Episodes to film")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed")->check(kCount)->capture_default_str();
+  cmd->add_option("--width", args->width, "Frame width, pixels")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--height", args->height, "Frame height, pixels")->check(kPositiveCount)->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Video frame rate (frames per simulated second)")->check(kPositiveReal)->capture_default_str();
+  cmd->add_option("--out", args->out, "Video file: .mp4 (H.264; MJPG .avi fallback) or .avi")->required();
+  cmd->add_option("--frames", args->frames, "Also write every frame as a PNG into this folder");
+  return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
+}
+
+}  // namespace rpb::app

@@ -1,0 +1,51 @@
+// The OpenGL backend: an offscreen OSMesa context (software, headless) that draws a DrawList
+// through a Camera into an RGB image. Meshes and the ground are uploaded once per renderer; a
+// frame only sets per-item uniforms. (The implementation is the only code that includes OSMesa.)
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rpb/render/camera.h"
+#include "rpb/render/draw_list.h"
+
+namespace rpb::render {
+
+/// An RGB image, 8 bits per channel, rows from the top.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  ///< width * height * 3 bytes.
+  const std::uint8_t* pixel(int x, int y) const { return &rgb[static_cast<std::size_t>((y * width + x) * 3)]; }
+};
+
+/// A rendering failure: no GL context, a shader that will not compile.
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Draws scenes offscreen at a fixed size.
+class Renderer {
+ public:
+  /// Creates the OSMesa context and uploads the meshes for rows x cols worlds; throws RenderError.
+  Renderer(int width, int height, int rows, int cols);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws a frame; the image is valid until the next call.
+  const Image& draw(const DrawList& list, const Camera& camera);
+
+  /// The GL renderer's name (llvmpipe for Mesa's software rasteriser).
+  std::string gl_renderer() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rpb::render

@@ -1,0 +1,81 @@
+// The writer: HUD text drawn onto frames, PNG frames, and videos through OpenCV's VideoWriter
+// (FFmpeg backend): H.264 in MP4 ("avc1", what browsers and common players open), falling back to
+// Motion-JPEG in AVI when no H.264 encoder opens. A video is written to a temporary file and
+// renamed into place when closed, so a failed or interrupted render leaves no half-made video.
+// (The implementation is the only code that includes OpenCV.)
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rpb/render/renderer.h"
+
+namespace rpb::render {
+
+/// A failure of the writer: a path that cannot be written, no codec that opens, a bad frame.
+class VideoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Text placed at a pixel (its baseline's left end).
+struct PixelLabel {
+  std::string text;
+  int x = 0;
+  int y = 0;
+};
+
+/// The heads-up display of a frame: lines at the top left, and labels in the scene.
+struct Hud {
+  std::vector<std::string> lines;
+  std::vector<PixelLabel> labels;
+};
+
+/// Draws the HUD onto an image in place.
+void draw_hud(Image& image, const Hud& hud);
+
+/// Writes an image as a PNG file (atomically); throws VideoError.
+void write_png(const std::string& path, const Image& image);
+
+/// A video file being written.
+class VideoWriter {
+ public:
+  /// Opens `path` for width x height frames at `fps`. A path ending in .mp4 tries H.264 first and
+  /// falls back to MJPG in a file whose extension becomes .avi; one ending in .avi writes MJPG.
+  /// Throws VideoError.
+  VideoWriter(const std::string& path, int width, int height, double fps);
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  /// Appends a frame; throws VideoError for a frame of another size.
+  void write(const Image& image);
+  /// Finishes the file and moves it into place; throws VideoError.
+  void close();
+
+  /// The codec in use: "avc1" or "MJPG".
+  const std::string& codec() const;
+  /// The path the video lands at (the requested one, or its .avi twin after a fallback).
+  const std::string& path() const;
+  /// Frames written so far.
+  int frames() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// What a video file holds, read back through OpenCV.
+struct VideoInfo {
+  int frames = 0;
+  int width = 0;
+  int height = 0;
+  double fps = 0;
+};
+
+/// Reads a video's frame count, size and rate by decoding it; throws VideoError.
+VideoInfo probe_video(const std::string& path);
+
+}  // namespace rpb::render
