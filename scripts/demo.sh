@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs, builds and runs the demo on its defaults: the worlds, a short random-policy
-# simulation of each on the Bullet backend, a short RPB experiment with its summary, and the
-# speed of both backends. Everything lands in out/demo/.
+# simulation of each on the Bullet backend, a short RPB experiment with its summary, the speed of
+# both backends, and a video of the learned policy. Everything lands in out/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/build.sh"
@@ -23,3 +23,7 @@ echo "== Speed (steps per second on one core)"
 for world in sar dst rg; do
   for backend in grid bullet; do "$rpb" bench --world "$world" --backend "$backend" --seconds 1; done
 done
+echo "== Video: the policy RPB learned for the preference (0.2, 0.8), two episodes on the Bullet backend"
+"$rpb" render --world dst --policy "$out/rpb-dst/policies/run-000.rpbcs" --pref 0.2,0.8 --episodes 2 \
+  --out "$out/rpb-dst.mp4" --frames "$out/rpb-dst-frames"
+echo "The video is $out/rpb-dst.mp4 (frames as PNG in $out/rpb-dst-frames/)."

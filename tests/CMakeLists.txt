@@ -26,3 +26,12 @@ gtest_discover_tests(rpb_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:rpb>)
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+
+# Scene extraction needs no GL; everything that opens OSMesa or OpenCV carries the label `osmesa`.
+add_executable(rpb_render_tests render/draw_list_test.cpp)
+target_link_libraries(rpb_render_tests PRIVATE rpb::render rpb::worlds GTest::gtest_main)
+gtest_discover_tests(rpb_render_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(rpb_osmesa_tests render/render_test.cpp)
+target_link_libraries(rpb_osmesa_tests PRIVATE rpb::render rpb::worlds GTest::gtest_main)
+gtest_discover_tests(rpb_osmesa_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS osmesa)

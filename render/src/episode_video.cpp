@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -118,7 +119,6 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
   });
 
   int index = 0;
-  const double frame_seconds = 1.0 / vs.fps;
   auto emit = [&](const Snapshot& snap, const Hud& hud_base) {
     DrawList list = extract_draw_list(snap);
     Hud hud = hud_base;
@@ -134,8 +134,8 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
       if (episode > 1) state = world.reset();
       if (&world.layout() != layout || world.layout().rows != layout->rows) layout = &world.layout();
       Vector total = Vector::Zero(static_cast<Eigen::Index>(spec.objectives.size()));
-      double clock = 0;       // simulated seconds since the episode began
-      double next_frame = 0;  // when the next frame is due
+      double clock = 0;   // simulated seconds since the episode began
+      long due = 0;       // the next frame of the episode, due at due / fps seconds
       int step = 0;
       auto hud = [&] {
         return Hud{.lines = {fmt::format("{} | {} | episode {}/{} | step {}", spec.name, job.algorithm, episode, job.episodes, step),
@@ -147,8 +147,8 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
         std::vector<std::pair<double, Point>> samples{{0.0, {before.bodies.back().x, before.bodies.back().y}}};
         const StepResult r = world.step_observed(job.policy(state, rng), [&](double f, Point p) { samples.push_back({f, p}); });
         // Frames due during this action: the pre-action scene with the agent and hazards moving.
-        for (; next_frame < clock + job.action_seconds - 1e-12; next_frame += frame_seconds) {
-          const double fraction = (next_frame - clock) / job.action_seconds;
+        for (; static_cast<double>(due) / vs.fps < clock + job.action_seconds - 1e-9; ++due) {
+          const double fraction = (static_cast<double>(due) / vs.fps - clock) / job.action_seconds;
           Snapshot frame = before;
           const Point a = interpolate(samples, fraction);
           frame.bodies.back().x = a.x, frame.bodies.back().y = a.y;
@@ -169,7 +169,7 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
         done = r.terminated || r.truncated;
       }
       const Snapshot last = world.snapshot();
-      for (double t = 0; t < vs.hold_seconds; t += frame_seconds) emit(last, hud());
+      for (long k = std::lround(vs.hold_seconds * vs.fps); k > 0; --k) emit(last, hud());
     }
   } catch (...) {
     queue.stop();

@@ -119,6 +119,19 @@ done
 "$rpb" run --world dst --backend grid --robustness regret --runs 1 --episodes-per-pref 60 --out "$tmp/regret" >/dev/null 2>&1 && pass || fail "rpb with the regret metric"
 expect_error "unknown execution mode" "unknown execution mode 'online'" run --world dst --algo ols --execution online --out "$tmp/e12"
 
+# render: a video of a saved policy, and clear errors.
+"$rpb" render --world dst --policy "$tmp/j1/policies/run-000.rpbcs" --pref 0.2,0.8 --width 320 --height 240 --out "$tmp/v.mp4" --frames "$tmp/frames" >/dev/null 2>&1 && pass || fail "render a saved policy"
+[ -s "$tmp/v.mp4" ] && [ -s "$tmp/frames/frame-000000.png" ] && pass || fail "render wrote no video or frames"
+"$rpb" render --world rg --width 160 --height 120 --episodes 1 --out "$tmp/r.avi" >/dev/null 2>&1 && [ -s "$tmp/r.avi" ] && pass || fail "render a random policy to avi"
+expect_error "policy for another world" "the policy file is for world 'dst', not 'rg'" render --world rg --policy "$tmp/j1/policies/run-000.rpbcs" --out "$tmp/x.mp4"
+printf 'garbage' >"$tmp/bad.rpbcs"
+expect_error "corrupt policy file" "bad.rpbcs: not a coverage-set file" render --world dst --policy "$tmp/bad.rpbcs" --out "$tmp/x.mp4"
+expect_error "unwritable video path" "does not exist" render --world dst --out "$tmp/no/dir/x.mp4"
+expect_error "bad video extension" "must end in .mp4 or .avi" render --world dst --out "$tmp/x.mkv"
+expect_error "bad preference" "--pref has weights that sum to 1.2, not 1" render --world dst --pref 0.5,0.7 --out "$tmp/x.mp4"
+expect_error "odd frame size" "must be even" render --world dst --width 321 --out "$tmp/x.mp4"
+[ ! -e "$tmp/x.mp4" ] && pass || fail "a failed render left a video"
+
 # An interrupted run leaves no file that looks whole.
 "$rpb" run --world sar --runs 50 --jobs 1 --out "$tmp/killed" >/dev/null 2>&1 &
 pid=$!
