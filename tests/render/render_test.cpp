@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <unistd.h>
 
 #include "rpb/render/camera.h"
 #include "rpb/render/draw_list.h"
@@ -27,9 +28,11 @@ Rgb at(const Image& image, const Eigen::Vector2d& p) {
   return {px[0], px[1], px[2]};
 }
 
+// A folder of this process's own: ctest runs these tests in parallel processes.
 std::string temp(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "rpb-render";
-  fs::create_directories(dir);
+  const fs::path dir = fs::path(::testing::TempDir()) / ("rpb-render-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::create_directories(dir, ec);
   return (dir / name).string();
 }
 
