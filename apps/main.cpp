@@ -11,6 +11,7 @@
 
 #include "cli_options.h"
 #include "output.h"
+#include "experiment_command.h"
 #include "render_command.h"
 #include "run_command.h"
 #include "rpb/learning/pareto.h"
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
 
   const auto run = rpb::app::add_run_command(app);
   const auto render = rpb::app::add_render_command(app);
+  const auto experiment = rpb::app::add_experiment_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -107,6 +109,7 @@ int main(int argc, char** argv) {
     if (worlds->parsed()) return run_worlds(worlds_json);
     if (const int rc = run(); rc >= 0) return rc;
     if (const int rc = render(); rc >= 0) return rc;
+    if (const int rc = experiment(); rc >= 0) return rc;
     if (pareto->parsed()) {
       const auto world = rpb::make_world({.name = pareto_world, .backend = rpb::Backend::kGrid,
                                           .layout = pareto_map.empty() ? std::nullopt

@@ -16,7 +16,9 @@ for world in sar dst dst-convex rg; do
                    python3 -c 'import json,sys; print(json.load(sys.stdin)["steps_per_second"])')")
       done
       median=$(printf '%s\n' "${rates[@]}" | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}')
-      printf '%-11s %-7s %-20s %15.0f\n' "$world" "$backend" "${learn:+sql-learning}${learn:-environment}" "$median"
+      measure=environment
+      [ -n "$learn" ] && measure=sql-learning
+      printf '%-11s %-7s %-20s %15.0f\n' "$world" "$backend" "$measure" "$median"
     done
   done
 done

@@ -35,3 +35,7 @@ gtest_discover_tests(rpb_render_tests DISCOVERY_TIMEOUT 60)
 add_executable(rpb_osmesa_tests render/render_test.cpp)
 target_link_libraries(rpb_osmesa_tests PRIVATE rpb::render rpb::worlds GTest::gtest_main)
 gtest_discover_tests(rpb_osmesa_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS osmesa)
+
+# The experiment driver at quick scale: sharded (sweeps, merge, comparisons, merge) equals unsharded.
+add_test(NAME experiment_shards
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/shard_check.sh $<TARGET_FILE:rpb> 3 --world dst --backend grid --scale quick)
