@@ -13,6 +13,7 @@
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
 #include "rpb/render/episode_video.h"
+#include "rpb/worlds/parse.h"
 
 namespace rpb::app {
 namespace {
@@ -37,15 +38,9 @@ Vector parse_pref(const std::string& text, int objectives) {
   std::vector<double> values;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
-    std::size_t used = 0;
-    double v = NAN;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || item.empty()) throw std::invalid_argument(fmt::format("--pref: '{}' is not a number", item));
-    values.push_back(v);
+    const std::optional<double> v = parse_number(item);
+    if (!v) throw std::invalid_argument(fmt::format("--pref: '{}' is not a number", item));
+    values.push_back(*v);
   }
   if (values.size() > static_cast<std::size_t>(kMaxObjectives))
     throw std::invalid_argument(fmt::format("--pref has {} weights; the world has {} objectives", values.size(), objectives));

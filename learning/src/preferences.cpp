@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rpb/worlds/parse.h"
 #include "rpb/worlds/rng.h"
 
 namespace rpb {
@@ -56,16 +57,9 @@ std::vector<Vector> read_preferences(const std::string& path, int objectives) {
     std::istringstream words(line);
     std::vector<double> values;
     for (std::string word; words >> word;) {
-      std::size_t used = 0;
-      double v = NAN;
-      try {
-        v = std::stod(word, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != word.size())
-        throw std::invalid_argument(fmt::format("{}:{}: '{}' is not a number", path, number, word));
-      values.push_back(v);
+      const std::optional<double> v = parse_number(word);
+      if (!v) throw std::invalid_argument(fmt::format("{}:{}: '{}' is not a number", path, number, word));
+      values.push_back(*v);
     }
     if (values.empty()) continue;
     if (values.size() > static_cast<std::size_t>(kMaxObjectives))

@@ -16,29 +16,35 @@ std::string sql_config_problem(const SqlConfig& c) {
 
 QTable initial_table(const WorldSpec& spec, const Vector& w) { return QTable::filled(spec, w, spec.return_max); }
 
-Episode learn_episode(World& world, int start, QTable& table, const Vector& w, const SqlConfig& c, Rng& rng) {
+namespace {
+
+// One episode of SQ-L from `start`: learning (epsilon-greedy, updating `table`) or greedy only.
+template <bool kLearn, class Table>
+Episode run_episode(World& world, int start, Table& table, const Vector& w, const SqlConfig& c, Rng& rng) {
   const int objectives = table.objectives;
   Episode ep{.returns = Vector::Zero(objectives)};
   int s = start;
   for (;;) {
-    const int a = rng.chance(c.epsilon) ? static_cast<int>(rng.below(static_cast<std::uint32_t>(table.actions)))
-                                        : table.greedy(s, rng);
+    const int a = (kLearn && rng.chance(c.epsilon)) ? static_cast<int>(rng.below(static_cast<std::uint32_t>(table.actions)))
+                                                   : table.greedy(s, rng);
     const StepResult r = world.step(a);
     ep.returns += r.reward;
     ++ep.steps;
-    const double rho = w.dot(r.reward);
-    double* qv = table.vec(s, a);
-    double& q = table.at(s, a);
-    if (r.terminated) {
-      q += c.alpha * (rho - q);
-      for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] - qv[k]);
-    } else {
-      const int next = table.greedy(r.state);
-      const double* next_qv = table.vec(r.state, next);
-      q += c.alpha * (rho + c.gamma * table.at(r.state, next) - q);
-      for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] + c.gamma * next_qv[k] - qv[k]);
+    if constexpr (kLearn) {
+      const double rho = w.dot(r.reward);
+      double* qv = table.vec(s, a);
+      double& q = table.at(s, a);
+      if (r.terminated) {
+        q += c.alpha * (rho - q);
+        for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] - qv[k]);
+      } else {
+        const int next = table.greedy(r.state);
+        const double* next_qv = table.vec(r.state, next);
+        q += c.alpha * (rho + c.gamma * table.at(r.state, next) - q);
+        for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] + c.gamma * next_qv[k] - qv[k]);
+      }
+      table.visited[static_cast<std::size_t>(s)] = 1;
     }
-    table.visited[static_cast<std::size_t>(s)] = 1;
     s = r.state;
     if (r.terminated || r.truncated) {
       ep.terminated = r.terminated;
@@ -49,21 +55,14 @@ Episode learn_episode(World& world, int start, QTable& table, const Vector& w, c
   return ep;
 }
 
+}  // namespace
+
+Episode learn_episode(World& world, int start, QTable& table, const Vector& w, const SqlConfig& c, Rng& rng) {
+  return run_episode<true>(world, start, table, w, c, rng);
+}
+
 Episode greedy_episode(World& world, int start, const QTable& table, const Vector& w, Rng& rng) {
-  Episode ep{.returns = Vector::Zero(table.objectives)};
-  int s = start;
-  for (;;) {
-    const StepResult r = world.step(table.greedy(s, rng));
-    ep.returns += r.reward;
-    ++ep.steps;
-    s = r.state;
-    if (r.terminated || r.truncated) {
-      ep.terminated = r.terminated;
-      break;
-    }
-  }
-  ep.scalarized = w.dot(ep.returns);
-  return ep;
+  return run_episode<false>(world, start, table, w, SqlConfig{}, rng);
 }
 
 }  // namespace rpb

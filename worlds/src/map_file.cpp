@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "rpb/worlds/parse.h"
+
 namespace rpb {
 namespace {
 
@@ -306,16 +308,10 @@ class Parser {
       const std::string key = kv.substr(0, eq);
       const std::string value = kv.substr(eq + 1);
       if (key == "value") {
-        std::size_t used = 0;
-        double v = NAN;
-        try {
-          v = std::stod(value, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != value.size() || !std::isfinite(v)) fail(line, col, fmt::format("value '{}' is not a finite number", value));
+        const std::optional<double> v = parse_number(value);
+        if (!v || !std::isfinite(*v)) fail(line, col, fmt::format("value '{}' is not a finite number", value));
         if (it->kind != ItemKind::kTreasure) fail(line, col, "only a treasure has a value");
-        it->value = v;
+        it->value = *v;
       } else if (key == "period") {
         const auto p = parse_int(value);
         if (!p || *p < 1) fail(line, col, fmt::format("period '{}' must be a whole number of actions >= 1", value));
