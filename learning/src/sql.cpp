@@ -1,5 +1,7 @@
 #include "rpb/learning/sql.h"
 
+#include "episode_loop.h"
+
 #include <cassert>
 #include <cmath>
 
@@ -16,53 +18,34 @@ std::string sql_config_problem(const SqlConfig& c) {
 
 QTable initial_table(const WorldSpec& spec, const Vector& w) { return QTable::filled(spec, w, spec.return_max); }
 
-namespace {
-
-// One episode of SQ-L from `start`: learning (epsilon-greedy, updating `table`) or greedy only.
-template <bool kLearn, class Table>
-Episode run_episode(World& world, int start, Table& table, const Vector& w, const SqlConfig& c, Rng& rng) {
+Episode learn_episode(World& world, int start, QTable& table, const Vector& w, const SqlConfig& c, Rng& rng) {
   const int objectives = table.objectives;
-  Episode ep{.returns = Vector::Zero(objectives)};
-  int s = start;
-  for (;;) {
-    const int a = (kLearn && rng.chance(c.epsilon)) ? static_cast<int>(rng.below(static_cast<std::uint32_t>(table.actions)))
-                                                   : table.greedy(s, rng);
-    const StepResult r = world.step(a);
-    ep.returns += r.reward;
-    ++ep.steps;
-    if constexpr (kLearn) {
-      const double rho = w.dot(r.reward);
-      double* qv = table.vec(s, a);
-      double& q = table.at(s, a);
-      if (r.terminated) {
-        q += c.alpha * (rho - q);
-        for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] - qv[k]);
-      } else {
-        const int next = table.greedy(r.state);
-        const double* next_qv = table.vec(r.state, next);
-        q += c.alpha * (rho + c.gamma * table.at(r.state, next) - q);
-        for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] + c.gamma * next_qv[k] - qv[k]);
-      }
-      table.visited[static_cast<std::size_t>(s)] = 1;
-    }
-    s = r.state;
-    if (r.terminated || r.truncated) {
-      ep.terminated = r.terminated;
-      break;
-    }
-  }
+  Episode ep = episode_loop(
+      world, start, table.actions, objectives, true, c.epsilon, rng, [&](int s) { return table.greedy(s, rng); },
+      [&](int s, int a, const StepResult& r) {
+        const double rho = w.dot(r.reward);
+        double* qv = table.vec(s, a);
+        double& q = table.at(s, a);
+        if (r.terminated) {
+          q += c.alpha * (rho - q);
+          for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] - qv[k]);
+        } else {
+          const int next = table.greedy(r.state);
+          const double* next_qv = table.vec(r.state, next);
+          q += c.alpha * (rho + c.gamma * table.at(r.state, next) - q);
+          for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] + c.gamma * next_qv[k] - qv[k]);
+        }
+        table.visited[static_cast<std::size_t>(s)] = 1;
+      });
   ep.scalarized = w.dot(ep.returns);
   return ep;
 }
 
-}  // namespace
-
-Episode learn_episode(World& world, int start, QTable& table, const Vector& w, const SqlConfig& c, Rng& rng) {
-  return run_episode<true>(world, start, table, w, c, rng);
-}
-
 Episode greedy_episode(World& world, int start, const QTable& table, const Vector& w, Rng& rng) {
-  return run_episode<false>(world, start, table, w, SqlConfig{}, rng);
+  Episode ep = episode_loop(world, start, table.actions, table.objectives, false, 0.0, rng,
+                            [&](int s) { return table.greedy(s, rng); }, [](int, int, const StepResult&) {});
+  ep.scalarized = w.dot(ep.returns);
+  return ep;
 }
 
 }  // namespace rpb

@@ -1,5 +1,7 @@
 #include "rpb/learning/tlo.h"
 
+#include "episode_loop.h"
+
 namespace rpb {
 namespace {
 
@@ -16,36 +18,6 @@ int compare(const QTable& t, int s, int a, int b, const Vector& c) {
   for (int k = 0; k < m - 1; ++k)
     if (qa[k] != qb[k]) return qa[k] < qb[k] ? -1 : 1;
   return 0;
-}
-
-template <bool kLearn, class Table>
-Episode run_episode(World& world, int start, Table& table, const Vector& thresholds, const SqlConfig& c, Rng& rng) {
-  const int m = table.objectives;
-  Episode ep{.returns = Vector::Zero(m)};
-  int s = start;
-  for (;;) {
-    const int a = (kLearn && rng.chance(c.epsilon)) ? static_cast<int>(rng.below(static_cast<std::uint32_t>(table.actions)))
-                                                   : tlo_choice(table, s, thresholds, rng);
-    const StepResult r = world.step(a);
-    ep.returns += r.reward;
-    ++ep.steps;
-    if constexpr (kLearn) {
-      double* q = table.vec(s, a);
-      if (r.terminated) {
-        for (int k = 0; k < m; ++k) q[k] += c.alpha * (r.reward[k] - q[k]);
-      } else {
-        const double* next = table.vec(r.state, tlo_choice(table, r.state, thresholds, rng));
-        for (int k = 0; k < m; ++k) q[k] += c.alpha * (r.reward[k] + c.gamma * next[k] - q[k]);
-      }
-      table.visited[static_cast<std::size_t>(s)] = 1;
-    }
-    s = r.state;
-    if (r.terminated || r.truncated) {
-      ep.terminated = r.terminated;
-      break;
-    }
-  }
-  return ep;  // `scalarized` is left to the caller, which knows the preference
 }
 
 }  // namespace
@@ -65,11 +37,24 @@ int tlo_choice(const QTable& t, int s, const Vector& thresholds, Rng& rng) {
 }
 
 Episode tlo_learn_episode(World& world, int start, QTable& table, const Vector& thresholds, const SqlConfig& c, Rng& rng) {
-  return run_episode<true>(world, start, table, thresholds, c, rng);
+  const int m = table.objectives;
+  return episode_loop(
+      world, start, table.actions, m, true, c.epsilon, rng, [&](int s) { return tlo_choice(table, s, thresholds, rng); },
+      [&](int s, int a, const StepResult& r) {
+        double* q = table.vec(s, a);
+        if (r.terminated) {
+          for (int k = 0; k < m; ++k) q[k] += c.alpha * (r.reward[k] - q[k]);
+        } else {
+          const double* next = table.vec(r.state, tlo_choice(table, r.state, thresholds, rng));
+          for (int k = 0; k < m; ++k) q[k] += c.alpha * (r.reward[k] + c.gamma * next[k] - q[k]);
+        }
+        table.visited[static_cast<std::size_t>(s)] = 1;
+      });  // `scalarized` is left to the caller, which knows the preference
 }
 
 Episode tlo_greedy_episode(World& world, int start, const QTable& table, const Vector& thresholds, Rng& rng) {
-  return run_episode<false>(world, start, table, thresholds, SqlConfig{}, rng);
+  return episode_loop(world, start, table.actions, table.objectives, false, 0.0, rng,
+                      [&](int s) { return tlo_choice(table, s, thresholds, rng); }, [](int, int, const StepResult&) {});
 }
 
 }  // namespace rpb

@@ -58,7 +58,9 @@ TEST_P(Agreement, LongRandomActionSequencesGiveTheSameTrajectoryInAStaticLayout)
     const StepResult b = bullet->step(a);
     expect_same(g, b, "step " + std::to_string(i));
     if (::testing::Test::HasFailure()) return;
-    if (g.terminated || g.truncated) ASSERT_EQ(grid->reset(), bullet->reset());
+    if (g.terminated || g.truncated) {
+      ASSERT_EQ(grid->reset(), bullet->reset());
+    }
   }
 }
 
