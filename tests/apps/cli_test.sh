@@ -132,6 +132,17 @@ expect_error "bad preference" "--pref has weights that sum to 1.2, not 1" render
 expect_error "odd frame size" "must be even" render --world dst --width 321 --out "$tmp/x.mp4"
 [ ! -e "$tmp/x.mp4" ] && pass || fail "a failed render left a video"
 
+# experiment: resuming after lost runs gives the same files; errors.
+"$rpb" experiment all --world dst --backend grid --scale quick --out "$tmp/ex" >/dev/null 2>&1 || fail "quick experiment"
+cp -r "$tmp/ex" "$tmp/ex-full"
+rm "$tmp/ex/phi/dst/phi-0.05/run-000.json" "$tmp/ex/stationary/dst/ols/run-001.json" "$tmp/ex/results.json"
+"$rpb" experiment all --world dst --backend grid --scale quick --out "$tmp/ex" >/dev/null 2>&1 || fail "resumed experiment"
+diff -r -x timing.json "$tmp/ex" "$tmp/ex-full" >/dev/null && pass || fail "a resumed experiment differs from an uninterrupted one"
+expect_error "unknown experiment" "unknown experiment 'bogus'" experiment bogus --out "$tmp/e13"
+expect_error "bad shard" "--shard '3/2' must be K/N" experiment all --shard 3/2 --out "$tmp/e14"
+expect_error "another design in the folder" "holds another experiment" experiment all --world rg --backend grid --scale quick --out "$tmp/ex"
+expect_error "merge of a non-experiment" "is not an experiment folder" merge --out "$tmp/e15" "$tmp/frames"
+
 # An interrupted run leaves no file that looks whole.
 "$rpb" run --world sar --runs 50 --jobs 1 --out "$tmp/killed" >/dev/null 2>&1 &
 pid=$!
