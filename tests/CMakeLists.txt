@@ -39,3 +39,6 @@ gtest_discover_tests(rpb_osmesa_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS osm
 # The experiment driver at quick scale: sharded (sweeps, merge, comparisons, merge) equals unsharded.
 add_test(NAME experiment_shards
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/shard_check.sh $<TARGET_FILE:rpb> 3 --world dst --backend grid --scale quick)
+# The quick scale of the whole programme (three worlds, Bullet) and its figures.
+add_test(NAME experiment_quick COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/quick_check.sh $<TARGET_FILE:rpb>)
+set_tests_properties(experiment_quick PROPERTIES TIMEOUT 900)
