@@ -13,6 +13,8 @@ src_files() { find "$@" -type f \( -name '*.h' -o -name '*.cpp' -o -name '*.hpp'
 bullet='#include *[<"](bt[A-Z]|btBullet|BulletCollision|BulletDynamics|LinearMath)'
 check "Bullet outside physics/src" $(src_files worlds learning render apps physics/include | xargs -r grep -lE "$bullet")
 check "OSMesa or OpenCV outside render" $(src_files physics worlds learning apps | xargs -r grep -lE '#include *[<"](GL/osmesa|GL/gl|opencv2)')
+check "OSMesa outside render/src/gl_renderer.cpp" $(src_files render | grep -v 'render/src/gl_renderer.cpp$' | xargs -r grep -lE '#include *[<"]GL/')
+check "OpenCV outside render/src/video.cpp" $(src_files render | grep -v 'render/src/video.cpp$' | xargs -r grep -lE '#include *[<"]opencv2')
 check "learning includes physics or render" $(src_files learning | xargs -r grep -lE '#include *"rpb/(physics|render)/')
 check "worlds includes learning or render" $(src_files worlds | xargs -r grep -lE '#include *"rpb/(learning|render)/')
 check "a public header includes physics" $(src_files worlds/include learning/include 2>/dev/null | xargs -r grep -lE '#include *"rpb/physics/')
