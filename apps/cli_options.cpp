@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "rpb/worlds/map_file.h"
+#include "rpb/worlds/parse.h"
 
 namespace rpb::app {
 
@@ -27,26 +29,24 @@ const CLI::Validator kPositiveCount(
     },
     "N>=1");
 
-// A finite real number > 0.
-const CLI::Validator kPositiveReal(
-    [](std::string& s) -> std::string {
-      double v = 0;
-      if (!CLI::detail::lexical_cast(s, v) || !(v > 0) || !std::isfinite(v))
-        return "must be a number > 0, got '" + s + "'";
-      return {};
-    },
-    "X>0");
+namespace {
 
-// A fraction in (0, 1].
-const CLI::Validator kFraction(
-    [](std::string& s) -> std::string {
-      double v = 0;
-      if (!CLI::detail::lexical_cast(s, v) || !(v > 0 && v <= 1))
-        return "must be a number in (0, 1], got '" + s + "'";
-      return {};
-    },
-    "(0,1]");
+// A validator of one real number, `ok` deciding, `what` naming the accepted values in the error.
+CLI::Validator real_number(bool (*ok)(double), const char* what, const char* name) {
+  return CLI::Validator(
+      [ok, what](std::string& s) -> std::string {
+        const std::optional<double> v = parse_number(s);
+        if (!v || !ok(*v)) return fmt::format("must be {}, got '{}'", what, s);
+        return {};
+      },
+      name);
+}
 
+}  // namespace
+
+const CLI::Validator kPositiveReal = real_number([](double v) { return v > 0 && std::isfinite(v); }, "a number > 0", "X>0");
+const CLI::Validator kFraction = real_number([](double v) { return v > 0 && v <= 1; }, "a number in (0, 1]", "(0,1]");
+const CLI::Validator kUnitInterval = real_number([](double v) { return v >= 0 && v <= 1; }, "a number in [0, 1]", "[0,1]");
 
 void add_world_options(CLI::App& cmd, WorldArgs& args) {
   cmd.add_option("--world", args.world, "World: sar, dst, dst-convex or rg")->capture_default_str();
@@ -75,14 +75,5 @@ WorldOptions world_options(const WorldArgs& args) {
   options.physics.ticks_per_action = args.ticks_per_action;
   return options;
 }
-
-const CLI::Validator kUnitInterval(
-    [](std::string& s) -> std::string {
-      double v = 0;
-      if (!CLI::detail::lexical_cast(s, v) || !(v >= 0 && v <= 1))
-        return "must be a number in [0, 1], got '" + s + "'";
-      return {};
-    },
-    "[0,1]");
 
 }  // namespace rpb::app

@@ -392,11 +392,12 @@ int run_experiment(const ExperimentArgs& a) {
     run_units(plan, make_cells(phase, sweeps), dir, jobs, k, n);
     timing[experiment] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  Json previous = read_json(dir / "timing.json").value_or(Json::object());
-  if (!a.shard.empty()) previous = Json::object();
-  for (auto& [key, value] : timing.items()) previous[key] = value;
-  previous["jobs"] = jobs;
-  if (n == 1) write_file_atomically((dir / "timing.json").string(), previous.dump(2) + "\n");
+  if (n == 1) {  // a resumed experiment keeps the times of the phases it did not rerun
+    Json all = read_json(dir / "timing.json").value_or(Json::object());
+    for (auto& [key, value] : timing.items()) all[key] = value;
+    all["jobs"] = jobs;
+    write_file_atomically((dir / "timing.json").string(), all.dump(2) + "\n");
+  }
   if (n == 1 && a.phase == "both") {
     if (!write_aggregates(dir, plan, make_cells(plan, sweeps))) throw std::runtime_error("some runs are missing; run again to finish them");
     std::printf("wrote %s/{results.json,runs.csv,prefs.csv}\n", a.out.c_str());

@@ -42,11 +42,9 @@ BenchResult bench(World& world, double seconds, std::uint64_t seed) {
   result.episodes = 1;
   const auto start = Clock::now();
   const auto deadline = start + std::chrono::duration<double>(seconds);
-  double checksum = 0;
   for (;;) {
     for (int i = 0; i < 4096; ++i) {
       const StepResult r = world.step(static_cast<int>(policy.below(actions)));
-      checksum += r.reward[0];
       if (r.terminated || r.truncated) {
         world.reset();
         ++result.episodes;
@@ -56,8 +54,6 @@ BenchResult bench(World& world, double seconds, std::uint64_t seed) {
     if (Clock::now() >= deadline) break;
   }
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  // Keep the loop's work observable so that nothing is optimised away.
-  if (checksum == 0.5) result.episodes += 0;
   return result;
 }
 

@@ -38,8 +38,6 @@ std::string rpb_config_problem(const RpbConfig& c, int objectives) {
   if (c.phi > largest)
     return fmt::format("phi {} is beyond the largest {} distance two preferences can have ({:.4g})", c.phi,
                        distance_name(c.distance), largest);
-  if (c.robustness == Robustness::kRegret && !c.optimal_return)
-    return "the regret metric needs the optimal policy's return (exact planning)";
   return {};
 }
 
@@ -59,6 +57,11 @@ int store_or_replace(CoverageSet& set, SteppingStone candidate, Distance kind, d
     return match;
   }
   return -1;
+}
+
+void check_regret_oracle(Robustness kind, const RpbConfig& rpb) {
+  if (kind == Robustness::kRegret && !rpb.optimal_return)
+    throw std::invalid_argument("the regret metric needs the optimal policy's return (exact planning)");
 }
 
 double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w, const WorldSpec& spec,
@@ -150,6 +153,7 @@ std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec
     case Algorithm::kRpb: {
       const std::string problem = rpb_config_problem(config.rpb, static_cast<int>(spec.objectives.size()));
       if (!problem.empty()) throw std::invalid_argument(problem);
+      check_regret_oracle(config.rpb.robustness, config.rpb);
       return std::make_unique<RpbLearner>(spec, config.sql, config.rpb);
     }
     case Algorithm::kOls: return make_ols_learner(spec, config);

@@ -29,11 +29,8 @@ std::string run_config_problem(const RunConfig& c, const WorldSpec& spec) {
   if (c.window < 1 || c.window > c.episodes_per_preference)
     return fmt::format("the window must be 1 to {} episodes (the episodes per preference)", c.episodes_per_preference);
   if (const std::string p = sql_config_problem(c.sql); !p.empty()) return p;
-  if (c.algorithm == Algorithm::kRpb) {
-    RpbConfig rpb = c.rpb;
-    if (!rpb.optimal_return) rpb.optimal_return = [](const Vector&, const Layout&) { return 0.0; };  // filled by the run
-    if (const std::string p = rpb_config_problem(rpb, objectives); !p.empty()) return p;
-  }
+  if (c.algorithm == Algorithm::kRpb)
+    if (const std::string p = rpb_config_problem(c.rpb, objectives); !p.empty()) return p;
   if (c.quality_episodes < 1) return "quality evaluation needs at least one episode";
   if (c.hypervolume_reference && c.hypervolume_reference->size() != objectives)
     return "the hypervolume reference point needs one value per objective";

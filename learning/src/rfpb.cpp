@@ -123,8 +123,7 @@ class RfpbLearner final : public Learner {
 
 std::unique_ptr<Learner> make_rfpb_learner(const WorldSpec& spec, const LearnerConfig& config) {
   if (config.rfpb.regions < 2) throw std::invalid_argument("RFPB needs at least two fuzzy regions");
-  if (config.rfpb.robustness == Robustness::kRegret && !config.rpb.optimal_return)
-    throw std::invalid_argument("the regret metric needs the optimal policy's return (exact planning)");
+  check_regret_oracle(config.rfpb.robustness, config.rpb);
   return std::make_unique<RfpbLearner>(spec, config);
 }
 

@@ -97,7 +97,7 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
     if (ec) throw VideoError(fmt::format("cannot create frames folder '{}': {}", vs.frames_dir, ec.message()));
   }
   int state = world.reset(job.seed);
-  const Layout* layout = &world.layout();
+  const Layout* layout = &world.layout();  // the world's own: valid, and current, after relocations
   Renderer renderer(vs.width, vs.height, layout->rows, layout->cols);
   Camera camera = frame_world(layout->rows, layout->cols, vs.width, vs.height);
   VideoWriter writer(vs.out, vs.width, vs.height, vs.fps);
@@ -132,7 +132,6 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
     Rng rng(derive_seed(job.seed, 4));
     for (int episode = 1; episode <= job.episodes; ++episode) {
       if (episode > 1) state = world.reset();
-      if (&world.layout() != layout || world.layout().rows != layout->rows) layout = &world.layout();
       Vector total = Vector::Zero(static_cast<Eigen::Index>(spec.objectives.size()));
       double clock = 0;   // simulated seconds since the episode began
       long due = 0;       // the next frame of the episode, due at due / fps seconds

@@ -47,7 +47,8 @@ struct RpbConfig {
   std::function<double(const Vector& w, const Layout& layout)> optimal_return;
 };
 
-/// Why an RPB config is invalid for `objectives` objectives, or empty.
+/// Why an RPB config is invalid for `objectives` objectives, or empty. (The regret metric's
+/// optimum is checked where a learner is built: the protocol supplies it.)
 std::string rpb_config_problem(const RpbConfig& config, int objectives);
 
 /// How long an offline phase trains one policy: blocks of `block` learning episodes, each
@@ -105,6 +106,9 @@ class Learner {
 
 /// Builds a learner for a world. Throws std::invalid_argument for an invalid config.
 std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const LearnerConfig& config);
+
+/// Throws std::invalid_argument when `kind` is regret and `rpb` has no optimal-return oracle.
+void check_regret_oracle(Robustness kind, const RpbConfig& rpb);
 
 /// The robustness of a policy whose last episodes under `w` returned `recent` (RPB, RFPB).
 double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w, const WorldSpec& spec,
