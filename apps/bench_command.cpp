@@ -79,7 +79,8 @@ BenchResult bench_learning(World& world, double seconds, std::uint64_t seed) {
 
 int execute(const BenchArgs& a) {
   const auto world = make_world(world_options(a.world));
-  const BenchResult r = a.learn ? bench_learning(*world, a.seconds, a.seed) : bench_environment(*world, a.seconds, a.seed);
+  const BenchResult r =
+      a.learn ? bench_learning(*world, a.seconds, a.seed) : bench_environment(*world, a.seconds, a.seed);
   const nlohmann::ordered_json out = {{"world", world->spec().name},
                                       {"backend", a.world.backend},
                                       {"measure", a.learn ? "sql-learning-steps" : "environment-steps"},
@@ -98,7 +99,9 @@ std::function<int()> add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Measure raw environment steps per second on one core");
   add_world_options(*cmd, args->world);
-  cmd->add_option("--seconds", args->seconds, "Wall time to measure for, seconds")->check(real_in(0, kMaxBenchSeconds, false))->capture_default_str();
+  cmd->add_option("--seconds", args->seconds, "Wall time to measure for, seconds")
+      ->check(real_in(0, kMaxBenchSeconds, false))
+      ->capture_default_str();
   cmd->add_flag("--learn", args->learn, "Measure SQ-L learning steps instead of raw environment steps");
   cmd->add_option("--seed", args->seed, "Seed")->check(kCount)->capture_default_str();
   return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };

@@ -56,7 +56,8 @@ std::map<std::string, FoundUnit> read_units(const std::string& dir, const Experi
       continue;
     }
     if (!name.starts_with("run-") || !it->is_regular_file()) continue;
-    const std::string path = it->path().string(), relative = it->path().lexically_relative(base).generic_string();
+    const std::string path = it->path().string(),
+                      relative = it->path().lexically_relative(base).generic_string();
     std::string text = read_input_file(path, kMaxExperimentFileBytes, "unit file");
     UnitRecord record = decode_unit(text, path);
     if (const std::string why = plan_mismatch(record, plan, relative); !why.empty())
@@ -78,7 +79,8 @@ std::string source_path(const Cell& cell, int run) {
 }
 
 // `record`, read from `path`, if it is run `run` of `cell`; throws otherwise.
-UnitRecord checked(UnitRecord record, const std::string& path, const ExperimentPlan& plan, const Cell& cell, int run) {
+UnitRecord checked(UnitRecord record, const std::string& path, const ExperimentPlan& plan, const Cell& cell,
+                   int run) {
   if (const std::string why = unit_mismatch(record, plan, cell, run); !why.empty())
     throw std::runtime_error(fmt::format("'{}': {}", quote_path(path), why));
   return record;
@@ -166,7 +168,8 @@ std::pair<int, int> parse_shard(const std::string& s) {
   } catch (const std::exception&) {
     throw std::invalid_argument(fmt::format("--shard '{}' must be K/N with 1 <= K <= N", excerpt(s)));
   }
-  if (n < 1 || k < 1 || k > n) throw std::invalid_argument(fmt::format("--shard '{}' must be K/N with 1 <= K <= N", excerpt(s)));
+  if (n < 1 || k < 1 || k > n)
+    throw std::invalid_argument(fmt::format("--shard '{}' must be K/N with 1 <= K <= N", excerpt(s)));
   return {k, n};
 }
 
@@ -178,7 +181,8 @@ struct Unit {
 
 // The units of `cells` in shard `shard_k` of `shard_n` that are not finished; throws when a
 // finished one's file holds another unit.
-std::vector<Unit> pending_units(const std::vector<Cell>& cells, const FinishedUnit& finished, int shard_k, int shard_n) {
+std::vector<Unit> pending_units(const std::vector<Cell>& cells, const FinishedUnit& finished, int shard_k,
+                                int shard_n) {
   std::vector<Unit> todo;
   std::size_t index = 0;
   for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -192,8 +196,8 @@ std::vector<Unit> pending_units(const std::vector<Cell>& cells, const FinishedUn
 }
 
 // Runs the units of `cells` (one phase) that `pending_units` lists.
-void run_units(const ExperimentPlan& plan, const std::vector<Cell>& cells, const fs::path& dir, int jobs, int shard_k,
-               int shard_n) {
+void run_units(const ExperimentPlan& plan, const std::vector<Cell>& cells, const fs::path& dir, int jobs,
+               int shard_k, int shard_n) {
   const std::vector<Unit> todo = pending_units(cells, units_in(dir, plan), shard_k, shard_n);
   std::atomic<int> done{0};
   const auto start = std::chrono::steady_clock::now();
@@ -210,9 +214,9 @@ void run_units(const ExperimentPlan& plan, const std::vector<Cell>& cells, const
     const int d = done.fetch_add(1) + 1;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard lock(print);
-    std::fprintf(stderr, "rpb experiment: %d/%zu runs (%s %s %s #%d), %.0f s, about %.0f s left\n", d, todo.size(),
-                 cell.experiment.c_str(), cell.world.c_str(), cell.condition.c_str(), unit.run, s,
-                 s / d * static_cast<double>(todo.size() - static_cast<std::size_t>(d)));
+    std::fprintf(stderr, "rpb experiment: %d/%zu runs (%s %s %s #%d), %.0f s, about %.0f s left\n", d,
+                 todo.size(), cell.experiment.c_str(), cell.world.c_str(), cell.condition.c_str(), unit.run,
+                 s, s / d * static_cast<double>(todo.size() - static_cast<std::size_t>(d)));
   });
 }
 
@@ -221,7 +225,8 @@ void check_plan(const fs::path& dir, const ExperimentPlan& plan) {
   const fs::path path = dir / "plan.json";
   if (!fs::exists(path)) return;
   if (const std::string d = plan_difference(read_plan(path.string()), plan); !d.empty())
-    throw std::runtime_error(fmt::format("'{}' holds another experiment ({}); use another folder", quote_path(dir.string()), d));
+    throw std::runtime_error(
+        fmt::format("'{}' holds another experiment ({}); use another folder", quote_path(dir.string()), d));
 }
 
 // Counts the planned units that are finished, of all planned.
@@ -237,34 +242,54 @@ std::pair<int, int> units_present(const FinishedUnit& finished, const std::vecto
 int run_experiment(const ExperimentArgs& a) {
   ExperimentPlan plan{.scale = a.scale, .seed = a.seed, .ticks_per_action = a.ticks_per_action};
   const auto& names = experiment_names();
-  if (a.name == "all") plan.experiments = programme();
-  else if (std::find(names.begin(), names.end(), a.name) != names.end()) plan.experiments = {a.name};
-  else throw std::invalid_argument(fmt::format("unknown experiment '{}' (expected {} or all)", excerpt(a.name), fmt::join(names, ", ")));
-  if (a.world == "all") plan.worlds = paper_worlds();
-  else if (find_world(a.world)) plan.worlds = {a.world};
-  else throw std::invalid_argument(fmt::format("unknown world '{}' (expected {} or all)", excerpt(a.world), world_list(", ")));
+  if (a.name == "all")
+    plan.experiments = programme();
+  else if (std::find(names.begin(), names.end(), a.name) != names.end())
+    plan.experiments = {a.name};
+  else
+    throw std::invalid_argument(
+        fmt::format("unknown experiment '{}' (expected {} or all)", excerpt(a.name), fmt::join(names, ", ")));
+  if (a.world == "all")
+    plan.worlds = paper_worlds();
+  else if (find_world(a.world))
+    plan.worlds = {a.world};
+  else
+    throw std::invalid_argument(
+        fmt::format("unknown world '{}' (expected {} or all)", excerpt(a.world), world_list(", ")));
   const auto backend = parse_backend(a.backend);
-  if (!backend) throw std::invalid_argument(fmt::format("unknown backend '{}' (expected bullet or grid)", excerpt(a.backend)));
+  if (!backend)
+    throw std::invalid_argument(
+        fmt::format("unknown backend '{}' (expected bullet or grid)", excerpt(a.backend)));
   plan.backend = *backend;
   const auto preset = parse_preset(a.config);
-  if (!preset) throw std::invalid_argument(fmt::format("unknown configuration '{}' (expected paper or tuned)", excerpt(a.config)));
+  if (!preset)
+    throw std::invalid_argument(
+        fmt::format("unknown configuration '{}' (expected paper or tuned)", excerpt(a.config)));
   plan.preset = *preset;
-  if (!scale_named(a.scale)) throw std::invalid_argument(fmt::format("unknown scale '{}' (expected paper or quick)", excerpt(a.scale)));
+  if (!scale_named(a.scale))
+    throw std::invalid_argument(
+        fmt::format("unknown scale '{}' (expected paper or quick)", excerpt(a.scale)));
   const auto [k, n] = parse_shard(a.shard);
   if (a.phase != "both" && a.phase != "sweeps" && a.phase != "comparisons")
-    throw std::invalid_argument(fmt::format("unknown phase '{}' (expected sweeps, comparisons or both)", excerpt(a.phase)));
+    throw std::invalid_argument(
+        fmt::format("unknown phase '{}' (expected sweeps, comparisons or both)", excerpt(a.phase)));
   const fs::path dir(a.out);
   const fs::path sweeps = a.sweeps.empty() ? dir : fs::path(a.sweeps);
   const bool tuned_comparisons = plan.preset == Preset::kTuned && a.phase != "sweeps" &&
-      std::any_of(plan.experiments.begin(), plan.experiments.end(), [](const std::string& e) { return !is_sweep(e); });
+                                 std::any_of(plan.experiments.begin(), plan.experiments.end(),
+                                             [](const std::string& e) { return !is_sweep(e); });
   if (n > 1 && tuned_comparisons && a.sweeps.empty() && plan.experiments.size() > 2)
-    throw std::invalid_argument("a sharded run of the tuned comparisons needs the merged sweeps: run --phase sweeps in every shard, "
-                                "merge them, then --phase comparisons --sweeps MERGED_DIR");
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw std::runtime_error(fmt::format("--out '{}' is a file, not a folder", quote_path(a.out)));
-  if (const std::string problem = output_folder_problem(a.out); !problem.empty()) throw std::runtime_error(problem);
+    throw std::invalid_argument(
+        "a sharded run of the tuned comparisons needs the merged sweeps: run --phase sweeps in every shard, "
+        "merge them, then --phase comparisons --sweeps MERGED_DIR");
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw std::runtime_error(fmt::format("--out '{}' is a file, not a folder", quote_path(a.out)));
+  if (const std::string problem = output_folder_problem(a.out); !problem.empty())
+    throw std::runtime_error(problem);
   std::vector<std::string> phases;
   for (const std::string& e : plan.experiments)
-    if (!(a.phase == "sweeps" && !is_sweep(e)) && !(a.phase == "comparisons" && is_sweep(e))) phases.push_back(e);
+    if (!(a.phase == "sweeps" && !is_sweep(e)) && !(a.phase == "comparisons" && is_sweep(e)))
+      phases.push_back(e);
   // The cells of one phase, the tuned comparisons configured from the sweeps finished so far.
   const auto cells_of = [&](const std::string& experiment) {
     ExperimentPlan phase = plan;
@@ -278,7 +303,8 @@ int run_experiment(const ExperimentArgs& a) {
   if (fs::exists(dir)) {
     check_plan(dir, plan);
     read_units(a.out, plan);
-    for (const std::string& experiment : phases) pending_units(cells_of(experiment), units_in(dir, plan), k, n);
+    for (const std::string& experiment : phases)
+      pending_units(cells_of(experiment), units_in(dir, plan), k, n);
     remove_temporaries(a.out);  // what killed runs left
   }
   fs::create_directories(dir);
@@ -293,19 +319,22 @@ int run_experiment(const ExperimentArgs& a) {
   }
   if (n == 1) {  // a resumed experiment keeps the times of the phases it did not rerun
     nlohmann::ordered_json all = nlohmann::ordered_json::object();
-    if (const auto text = read_text(dir / "timing.json")) all = nlohmann::ordered_json::parse(*text, nullptr, false);
+    if (const auto text = read_text(dir / "timing.json"))
+      all = nlohmann::ordered_json::parse(*text, nullptr, false);
     if (!all.is_object()) all = nlohmann::ordered_json::object();
     for (auto& [key, value] : timing.items()) all[key] = value;
     all["jobs"] = jobs;
     write_file_atomically((dir / "timing.json").string(), all.dump(2) + "\n");
   }
   if (n == 1 && a.phase == "both") {
-    const auto aggregates = aggregates_of(units_in(dir, plan), plan, make_cells(plan, sweeps_in(units_in(sweeps, plan))));
+    const auto aggregates =
+        aggregates_of(units_in(dir, plan), plan, make_cells(plan, sweeps_in(units_in(sweeps, plan))));
     if (!aggregates) throw std::runtime_error("some runs are missing; run again to finish them");
     write_aggregates(dir, *aggregates);
     std::printf("wrote %s/{results.json,runs.csv,prefs.csv}\n", a.out.c_str());
   } else {
-    std::printf("%s: shard %d/%d, phase %s done; combine the shards with rpb merge\n", a.out.c_str(), k, n, a.phase.c_str());
+    std::printf("%s: shard %d/%d, phase %s done; combine the shards with rpb merge\n", a.out.c_str(), k, n,
+                a.phase.c_str());
   }
   return 0;
 }
@@ -327,10 +356,12 @@ int run_merge(const std::string& out, const std::vector<std::string>& sources) {
   std::optional<ExperimentPlan> plan;
   for (const std::string& s : sources) {
     const fs::path path = fs::path(s) / "plan.json";
-    if (!fs::exists(path)) throw std::runtime_error(fmt::format("'{}' is not an experiment folder (no plan.json)", quote_path(s)));
+    if (!fs::exists(path))
+      throw std::runtime_error(fmt::format("'{}' is not an experiment folder (no plan.json)", quote_path(s)));
     const ExperimentPlan p = read_plan(path.string());
     if (plan && *plan != p)
-      throw std::runtime_error(fmt::format("'{}' is a shard of another experiment ({})", quote_path(s), plan_difference(p, *plan)));
+      throw std::runtime_error(fmt::format("'{}' is a shard of another experiment ({})", quote_path(s),
+                                           plan_difference(p, *plan)));
     plan = p;
   }
   std::map<std::string, FoundUnit> units;
@@ -362,10 +393,12 @@ int run_merge(const std::string& out, const std::vector<std::string>& sources) {
   if (aggregates) write_aggregates(dir, *aggregates);
   folder.commit();
   if (!aggregates)
-    std::printf("merged %zu folder(s) into %s: %d of %d runs present; the summaries are written once all are\n",
-                sources.size(), out.c_str(), have, all);
+    std::printf(
+        "merged %zu folder(s) into %s: %d of %d runs present; the summaries are written once all are\n",
+        sources.size(), out.c_str(), have, all);
   else
-    std::printf("merged %zu folder(s) into %s/{results.json,runs.csv,prefs.csv}\n", sources.size(), out.c_str());
+    std::printf("merged %zu folder(s) into %s/{results.json,runs.csv,prefs.csv}\n", sources.size(),
+                out.c_str());
   return 0;
 }
 
@@ -374,22 +407,30 @@ int run_merge(const std::string& out, const std::vector<std::string>& sources) {
 std::function<int()> add_experiment_commands(CLI::App& app) {
   auto args = std::make_shared<ExperimentArgs>();
   auto* cmd = app.add_subcommand("experiment", "Run one of the paper's experiments (resumable, shardable)");
-  cmd->add_option("name", args->name,
-                  "phi, robustness, distance, stationary, nonstationary, baselines, init, or all (the first six)")
+  cmd->add_option(
+         "name", args->name,
+         "phi, robustness, distance, stationary, nonstationary, baselines, init, or all (the first six)")
       ->required();
-  cmd->add_option("--config", args->config, "paper (the paper's settings; the verdicts rest on it) or tuned (this project's)")
+  cmd->add_option("--config", args->config,
+                  "paper (the paper's settings; the verdicts rest on it) or tuned (this project's)")
       ->capture_default_str();
-  cmd->add_option("--world", args->world, fmt::format("{}, or all (the paper's {})", world_list(), fmt::join(paper_worlds(), ", ")))
+  cmd->add_option("--world", args->world,
+                  fmt::format("{}, or all (the paper's {})", world_list(), fmt::join(paper_worlds(), ", ")))
       ->capture_default_str();
   cmd->add_option("--backend", args->backend, "bullet or grid")->capture_default_str();
-  cmd->add_option("--scale", args->scale, "paper (the paper's runs and episodes) or quick (a smoke test)")->capture_default_str();
+  cmd->add_option("--scale", args->scale, "paper (the paper's runs and episodes) or quick (a smoke test)")
+      ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")->check(kPositiveCount);
   cmd->add_option("--seed", args->seed, "Base seed")->check(kCount)->capture_default_str();
   cmd->add_option("--shard", args->shard, "Run only the K-th of N disjoint shares of the runs: K/N");
-  cmd->add_option("--phase", args->phase, "sweeps (phi, robustness, distance), comparisons, or both")->capture_default_str();
-  cmd->add_option("--sweeps", args->sweeps, "Folder with the sweeps' results that configure RPB in the comparisons (default: --out)")->check(kPath);
+  cmd->add_option("--phase", args->phase, "sweeps (phi, robustness, distance), comparisons, or both")
+      ->capture_default_str();
+  cmd->add_option("--sweeps", args->sweeps,
+                  "Folder with the sweeps' results that configure RPB in the comparisons (default: --out)")
+      ->check(kPath);
   cmd->add_option("--ticks-per-action", args->ticks_per_action, "Physics ticks per action (bullet)")
-      ->check(count_in(1, kMaxTicksPerAction))->capture_default_str();
+      ->check(count_in(1, kMaxTicksPerAction))
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->required()->check(kPath);
 
   auto merge_out = std::make_shared<std::string>();

@@ -1,9 +1,9 @@
 // The `rpb` command line: subcommands over the library, each error one line on stderr and a
 // non-zero exit. Each subcommand lives in its own *_command file; main() only builds the app,
 // parses, dispatches to the subcommand given and turns exceptions into that one line.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -17,8 +17,8 @@
 #include "experiment_command.h"
 #include "pareto_command.h"
 #include "render_command.h"
-#include "run_command.h"
 #include "rpb/worlds/input.h"
+#include "run_command.h"
 #include "simulate_command.h"
 #include "worlds_command.h"
 
@@ -46,8 +46,9 @@ std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
   }
   const std::string last = names.back();
   names.pop_back();
-  return fmt::format("unknown {} '{}' (expected a subcommand: {} or {})", first[0] == '-' ? "option" : "subcommand",
-                     rpb::excerpt(first), fmt::join(names, ", "), last);
+  return fmt::format("unknown {} '{}' (expected a subcommand: {} or {})",
+                     first[0] == '-' ? "option" : "subcommand", rpb::excerpt(first), fmt::join(names, ", "),
+                     last);
 }
 
 }  // namespace
@@ -59,11 +60,13 @@ int main(int argc, char** argv) {
 
   // In the order `rpb --help` lists them; each callable returns -1 unless its subcommand was given.
   const std::vector<std::function<int()>> commands = {
-      rpb::app::add_worlds_command(app), rpb::app::add_simulate_command(app), rpb::app::add_bench_command(app),
-      rpb::app::add_pareto_command(app), rpb::app::add_run_command(app),      rpb::app::add_render_command(app),
+      rpb::app::add_worlds_command(app),     rpb::app::add_simulate_command(app),
+      rpb::app::add_bench_command(app),      rpb::app::add_pareto_command(app),
+      rpb::app::add_run_command(app),        rpb::app::add_render_command(app),
       rpb::app::add_experiment_commands(app)};
 
-  if (const std::string problem = unknown_subcommand(app, argc, argv); !problem.empty()) return fail(problem, 2);
+  if (const std::string problem = unknown_subcommand(app, argc, argv); !problem.empty())
+    return fail(problem, 2);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -58,7 +58,8 @@ bool is_temporary(const std::string& name) {
   if (name.empty() || name[0] != '.' || tag == std::string::npos || tag == 0) return false;
   const std::string pid_n = name.substr(tag + kTag.size());
   const auto dash = pid_n.find('-');
-  return dash != std::string::npos && is_helper(pid_n.substr(0, dash), "") && is_helper(pid_n.substr(dash), "-");
+  return dash != std::string::npos && is_helper(pid_n.substr(0, dash), "") &&
+         is_helper(pid_n.substr(dash), "-");
 }
 
 }  // namespace
@@ -69,10 +70,12 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   const fs::path p(path);
   if (p.filename().empty()) throw std::runtime_error(fmt::format("cannot write '{}': not a file name", name));
   std::error_code ec;
-  if (fs::is_directory(p, ec)) throw std::runtime_error(fmt::format("cannot write '{}': it is a directory", name));
+  if (fs::is_directory(p, ec))
+    throw std::runtime_error(fmt::format("cannot write '{}': it is a directory", name));
   const fs::path parent = p.parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec))
-    throw std::runtime_error(fmt::format("cannot write '{}': folder '{}' does not exist", name, quote_path(parent.string())));
+    throw std::runtime_error(
+        fmt::format("cannot write '{}': folder '{}' does not exist", name, quote_path(parent.string())));
   const fs::path temporary =
       parent / fmt::format(".{}.rpb-tmp-{}-{}", p.filename().string(), ::getpid(), counter.fetch_add(1));
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -125,10 +128,12 @@ FolderLock::FolderLock(const std::string& folder) {
       fd_ = -1;
       if (!busy) throw std::runtime_error(fmt::format("cannot lock '{}': {}", name, why));
       const std::string holder(pid, static_cast<std::size_t>(std::max<::ssize_t>(n, 0)));
-      throw std::runtime_error(fmt::format("'{}' is in use by another rpb{}; wait for it to finish or choose another folder",
-                                           name, holder.empty() ? "" : fmt::format(" (process {})", excerpt(holder))));
+      throw std::runtime_error(
+          fmt::format("'{}' is in use by another rpb{}; wait for it to finish or choose another folder", name,
+                      holder.empty() ? "" : fmt::format(" (process {})", excerpt(holder))));
     }
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
         held.st_dev == named.st_dev) {
       const std::string pid = std::to_string(::getpid());
@@ -152,16 +157,20 @@ FolderLock::~FolderLock() {
 void remove_temporaries(const std::string& folder) {
   std::vector<fs::path> found;
   for (const auto& entry : fs::recursive_directory_iterator(folder))
-    if (entry.is_regular_file() && is_temporary(entry.path().filename().string())) found.push_back(entry.path());
+    if (entry.is_regular_file() && is_temporary(entry.path().filename().string()))
+      found.push_back(entry.path());
   for (const fs::path& p : found) fs::remove(p);
 }
 
-void create_parent_folders(const std::string& folder) { fs::create_directories(normal(folder).parent_path()); }
+void create_parent_folders(const std::string& folder) {
+  fs::create_directories(normal(folder).parent_path());
+}
 
 std::string output_folder_problem(const std::string& target) {
   const fs::path t = normal(target);
   const std::string name = quote_path(target);
-  if (target.empty() || !t.has_parent_path() || t == t.root_path() || t.filename() == "." || t.filename() == "..")
+  if (target.empty() || !t.has_parent_path() || t == t.root_path() || t.filename() == "." ||
+      t.filename() == "..")
     return fmt::format("cannot use '{}' as an output folder", name);
   std::error_code ec;
   if (fs::exists(t, ec) && !fs::is_directory(t, ec)) return fmt::format("'{}' is a file, not a folder", name);
@@ -169,7 +178,8 @@ std::string output_folder_problem(const std::string& target) {
 }
 
 OutputFolder::OutputFolder(const std::string& target) {
-  if (const std::string problem = output_folder_problem(target); !problem.empty()) throw std::runtime_error(problem);
+  if (const std::string problem = output_folder_problem(target); !problem.empty())
+    throw std::runtime_error(problem);
   const fs::path t = normal(target);
   const std::string name = quote_path(target);
   target_ = t.string();
@@ -181,7 +191,9 @@ OutputFolder::OutputFolder(const std::string& target) {
   }
   if (!missing.empty()) {
     fs::create_directories(t.parent_path(), ec);
-    if (ec) throw std::runtime_error(fmt::format("cannot create '{}': {}", quote_path(t.parent_path().string()), ec.message()));
+    if (ec)
+      throw std::runtime_error(
+          fmt::format("cannot create '{}': {}", quote_path(t.parent_path().string()), ec.message()));
     created_parent_ = missing.string();
   }
   try {
@@ -214,7 +226,8 @@ OutputFolder::~OutputFolder() {
   std::error_code ec;
   if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ec);
   lock_.reset();
-  if (!committed_ && !created_parent_.empty()) remove_empty_folders(fs::path(target_).parent_path(), created_parent_);
+  if (!committed_ && !created_parent_.empty())
+    remove_empty_folders(fs::path(target_).parent_path(), created_parent_);
 }
 
 void OutputFolder::commit() {

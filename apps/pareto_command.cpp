@@ -24,8 +24,10 @@ struct ParetoArgs {
 };
 
 int execute(const ParetoArgs& a) {
-  const auto world = make_world({.name = a.world, .backend = Backend::kGrid,
-                                 .layout = a.map.empty() ? std::nullopt : std::optional(read_map_file(a.map))});
+  const auto world =
+      make_world({.name = a.world,
+                  .backend = Backend::kGrid,
+                  .layout = a.map.empty() ? std::nullopt : std::optional(read_map_file(a.map))});
   const auto& objectives = world->spec().objectives;
   // Two objectives: each point's range of the first weight. More: the corner weights of its region
   // of the envelope, "w1 w2 w3" each, separated by ';'.
@@ -41,7 +43,8 @@ int execute(const ParetoArgs& a) {
     }
     std::string corners;
     for (const Vector& c : p.corners)
-      corners += fmt::format("{}{}", corners.empty() ? "" : ";", fmt::join(c.data(), c.data() + c.size(), " "));
+      corners +=
+          fmt::format("{}{}", corners.empty() ? "" : ";", fmt::join(c.data(), c.data() + c.size(), " "));
     csv += corners + "\n";
   }
   write_output(a.out, csv);
@@ -52,7 +55,8 @@ int execute(const ParetoArgs& a) {
 
 std::function<int()> add_pareto_command(CLI::App& app) {
   auto args = std::make_shared<ParetoArgs>();
-  auto* cmd = app.add_subcommand("pareto", "Print the exact convex coverage set of a layout (OLS over exact planning)");
+  auto* cmd = app.add_subcommand("pareto",
+                                 "Print the exact convex coverage set of a layout (OLS over exact planning)");
   cmd->add_option("--world", args->world, "World: " + world_list())->capture_default_str();
   cmd->add_option("--map", args->map, "A map file to use instead of the canonical layout")->check(kPath);
   cmd->add_option("--gamma", args->gamma, "Discount factor")->check(kUnitInterval)->capture_default_str();

@@ -47,14 +47,16 @@ void check_frames_folder(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) return;
-  if (!fs::is_directory(path, ec)) throw std::invalid_argument(fmt::format("--frames '{}' is a file, not a folder", quote_path(path)));
+  if (!fs::is_directory(path, ec))
+    throw std::invalid_argument(fmt::format("--frames '{}' is a file, not a folder", quote_path(path)));
   for (const auto& entry : fs::directory_iterator(path)) {
     const std::string n = entry.path().filename().string();
     const bool frame = n.size() == 16 && n.rfind("frame-", 0) == 0 && n.compare(12, 4, ".png") == 0 &&
                        n.find_first_not_of("0123456789", 6) == 12;
     if (!frame)
-      throw std::invalid_argument(fmt::format("--frames '{}' holds '{}', which is not a frame; choose a new or empty folder",
-                                              quote_path(path), excerpt(n)));
+      throw std::invalid_argument(
+          fmt::format("--frames '{}' holds '{}', which is not a frame; choose a new or empty folder",
+                      quote_path(path), excerpt(n)));
   }
 }
 
@@ -72,7 +74,9 @@ int execute(const RenderArgs& a) {
   const WorldSpec& spec = world->spec();
   const Vector w = parse_pref(a.pref, spec.name, static_cast<int>(spec.objectives.size()));
 
-  render::EpisodeJob job{.preference = w, .episodes = a.episodes, .seed = a.seed,
+  render::EpisodeJob job{.preference = w,
+                         .episodes = a.episodes,
+                         .seed = a.seed,
                          .action_seconds = options.physics.action_seconds};
   auto stone = std::make_shared<SteppingStone>();
   if (!a.policy.empty() || !a.algo.empty()) {
@@ -82,8 +86,13 @@ int execute(const RenderArgs& a) {
       job.algorithm = set.algorithm;
     } else {
       const auto algorithm = parse_algorithm(a.algo);
-      if (!algorithm) throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected rpb, sql, sql-keep, ols, tlo or rfpb)", excerpt(a.algo)));
-      RunConfig config{.world = options, .algorithm = *algorithm, .sql = {.gamma = default_gamma(spec.name)}, .preferences = {w},
+      if (!algorithm)
+        throw std::invalid_argument(fmt::format(
+            "unknown algorithm '{}' (expected rpb, sql, sql-keep, ols, tlo or rfpb)", excerpt(a.algo)));
+      RunConfig config{.world = options,
+                       .algorithm = *algorithm,
+                       .sql = {.gamma = default_gamma(spec.name)},
+                       .preferences = {w},
                        .episodes_per_preference = a.train_episodes,
                        .quality = false};
       std::fprintf(stderr, "rpb render: training %s for %d episodes...\n", a.algo.c_str(), a.train_episodes);
@@ -91,17 +100,19 @@ int execute(const RenderArgs& a) {
       job.algorithm = a.algo;
     }
     if (set.world != spec.name)
-      throw std::invalid_argument(fmt::format("the policy file is for world '{}', not '{}'", excerpt(set.world), spec.name));
+      throw std::invalid_argument(
+          fmt::format("the policy file is for world '{}', not '{}'", excerpt(set.world), spec.name));
     if (set.state != options.state)
       throw std::invalid_argument(fmt::format("the policy was learned with the {} state encoding, not {}",
-                                              state_encoding_name(set.state), state_encoding_name(options.state)));
+                                              state_encoding_name(set.state),
+                                              state_encoding_name(options.state)));
     const int chosen = set.select(w);
     if (chosen < 0) throw std::invalid_argument("the policy file holds no policy");
     *stone = set.policies[static_cast<std::size_t>(chosen)];
     if (stone->table.states != spec.state_count || stone->table.actions != spec.action_count)
-      throw std::invalid_argument(fmt::format("the policy has {} states and {} actions; this layout of '{}' has {} and {}",
-                                              stone->table.states, stone->table.actions, spec.name, spec.state_count,
-                                              spec.action_count));
+      throw std::invalid_argument(fmt::format(
+          "the policy has {} states and {} actions; this layout of '{}' has {} and {}", stone->table.states,
+          stone->table.actions, spec.name, spec.state_count, spec.action_count));
     job.policy = [stone](int s, Rng& rng) { return stone_action(*stone, s, rng); };
   } else {
     const auto actions = static_cast<std::uint32_t>(spec.action_count);
@@ -110,12 +121,19 @@ int execute(const RenderArgs& a) {
   // The frames are written into a folder beside --frames and swapped in once the video is whole.
   std::optional<OutputFolder> frames;
   if (!a.frames.empty()) frames.emplace(a.frames);
-  const render::VideoResult r = render::film(*world, job, {.width = a.width, .height = a.height, .fps = a.fps, .out = a.out,
-                                                           .frames_dir = frames ? frames->staging() : std::string()});
+  const render::VideoResult r = render::film(*world, job,
+                                             {.width = a.width,
+                                              .height = a.height,
+                                              .fps = a.fps,
+                                              .out = a.out,
+                                              .frames_dir = frames ? frames->staging() : std::string()});
   if (frames) frames->commit();
-  if (r.path != a.out) std::fprintf(stderr, "rpb render: no H.264 encoder opened; wrote Motion-JPEG to %s instead\n", r.path.c_str());
-  std::printf("wrote %s (%s, %d frames, %dx%d at %g fps) in %.2f s: %.0f frames/s [%s]\n", r.path.c_str(), r.codec.c_str(),
-              r.frames, a.width, a.height, a.fps, r.seconds, r.frames / r.seconds, r.gl_renderer.c_str());
+  if (r.path != a.out)
+    std::fprintf(stderr, "rpb render: no H.264 encoder opened; wrote Motion-JPEG to %s instead\n",
+                 r.path.c_str());
+  std::printf("wrote %s (%s, %d frames, %dx%d at %g fps) in %.2f s: %.0f frames/s [%s]\n", r.path.c_str(),
+              r.codec.c_str(), r.frames, a.width, a.height, a.fps, r.seconds, r.frames / r.seconds,
+              r.gl_renderer.c_str());
   if (!a.frames.empty()) std::printf("frames in %s/frame-NNNNNN.png\n", a.frames.c_str());
   return 0;
 }
@@ -126,19 +144,33 @@ std::function<int()> add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Film episodes of a policy as an MP4 video (OSMesa + OpenCV)");
   add_world_options(*cmd, args->world);
-  cmd->add_option("--policy", args->policy, "A coverage set or policy file written by rpb run (policies/run-NNN.rpbcs)")
+  cmd->add_option("--policy", args->policy,
+                  "A coverage set or policy file written by rpb run (policies/run-NNN.rpbcs)")
       ->check(kPath);
-  cmd->add_option("--algo", args->algo, "Train this algorithm first instead: rpb, sql, sql-keep, ols, tlo or rfpb");
+  cmd->add_option("--algo", args->algo,
+                  "Train this algorithm first instead: rpb, sql, sql-keep, ols, tlo or rfpb");
   cmd->add_option("--train-episodes", args->train_episodes, "Training episodes with --algo")
-      ->check(count_in(1, kMaxEpisodesPerPreference))->capture_default_str();
-  cmd->add_option("--pref", args->pref, "Preference W1,W2,... (default: the first of the world's default schedule)")->check(kPath);
-  cmd->add_option("--episodes", args->episodes, "Episodes to film")->check(count_in(1, kMaxRenderEpisodes))->capture_default_str();
+      ->check(count_in(1, kMaxEpisodesPerPreference))
+      ->capture_default_str();
+  cmd->add_option("--pref", args->pref,
+                  "Preference W1,W2,... (default: the first of the world's default schedule)")
+      ->check(kPath);
+  cmd->add_option("--episodes", args->episodes, "Episodes to film")
+      ->check(count_in(1, kMaxRenderEpisodes))
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed")->check(kCount)->capture_default_str();
-  cmd->add_option("--width", args->width, "Frame width, pixels (even)")->check(count_in(16, 8192))->capture_default_str();
-  cmd->add_option("--height", args->height, "Frame height, pixels (even)")->check(count_in(16, 8192))->capture_default_str();
+  cmd->add_option("--width", args->width, "Frame width, pixels (even)")
+      ->check(count_in(16, 8192))
+      ->capture_default_str();
+  cmd->add_option("--height", args->height, "Frame height, pixels (even)")
+      ->check(count_in(16, 8192))
+      ->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frame rate (frames per simulated second)")
-      ->check(real_in(0, 240, false))->capture_default_str();
-  cmd->add_option("--out", args->out, "Video file: .mp4 (H.264; MJPG .avi fallback) or .avi")->required()->check(kPath);
+      ->check(real_in(0, 240, false))
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Video file: .mp4 (H.264; MJPG .avi fallback) or .avi")
+      ->required()
+      ->check(kPath);
   cmd->add_option("--frames", args->frames, "Also write every frame as a PNG into this folder")->check(kPath);
   return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
 }

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "world_args.h"
 #include "rpb/learning/protocol.h"
 #include "rpb/learning/sql.h"
+#include "world_args.h"
 
 namespace rpb::app {
 

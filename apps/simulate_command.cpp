@@ -60,7 +60,9 @@ std::function<int()> add_simulate_command(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   auto* cmd = app.add_subcommand("simulate", "Run a uniformly random policy; one CSV row per episode");
   add_world_options(*cmd, args->world);
-  cmd->add_option("--episodes", args->episodes, "Number of episodes")->check(count_in(0, kMaxSimulateEpisodes))->capture_default_str();
+  cmd->add_option("--episodes", args->episodes, "Number of episodes")
+      ->check(count_in(0, kMaxSimulateEpisodes))
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the run")->check(kCount)->capture_default_str();
   cmd->add_option("--out", args->out, "CSV file to write (default: stdout)")->check(kPath);
   return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };

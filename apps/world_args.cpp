@@ -10,15 +10,21 @@
 namespace rpb::app {
 
 WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
-  WorldOptions options{.name = args.world, .random_layout = args.random_layout, .fixed_start = args.fixed_start,
+  WorldOptions options{.name = args.world,
+                       .random_layout = args.random_layout,
+                       .fixed_start = args.fixed_start,
                        .state = fallback};
   if (!args.state.empty()) {
     const auto state = parse_state_encoding(args.state);
-    if (!state) throw std::invalid_argument(fmt::format("unknown state encoding '{}' (expected markov or paper)", excerpt(args.state)));
+    if (!state)
+      throw std::invalid_argument(
+          fmt::format("unknown state encoding '{}' (expected markov or paper)", excerpt(args.state)));
     options.state = *state;
   }
   const auto backend = parse_backend(args.backend);
-  if (!backend) throw std::invalid_argument(fmt::format("unknown backend '{}' (expected bullet or grid)", excerpt(args.backend)));
+  if (!backend)
+    throw std::invalid_argument(
+        fmt::format("unknown backend '{}' (expected bullet or grid)", excerpt(args.backend)));
   options.backend = *backend;
   if (!args.map.empty()) options.layout = read_map_file(args.map);
   if (args.nonstationary)

@@ -14,13 +14,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
   try {
     const std::vector<Vector> schedule = parse_preferences(text, "fuzz.txt", objectives);
-    fuzz::check(!schedule.empty() && schedule.size() <= static_cast<std::size_t>(kMaxPreferences), "schedule size");
-    for (const Vector& w : schedule) fuzz::check(preference_problem(w, objectives).empty(), "an accepted preference is bad");
+    fuzz::check(!schedule.empty() && schedule.size() <= static_cast<std::size_t>(kMaxPreferences),
+                "schedule size");
+    for (const Vector& w : schedule)
+      fuzz::check(preference_problem(w, objectives).empty(), "an accepted preference is bad");
     const std::string written = format_preferences(schedule);
-    fuzz::check(parse_preferences(written, "again.txt", objectives) == schedule, "a schedule does not read back equal");
+    fuzz::check(parse_preferences(written, "again.txt", objectives) == schedule,
+                "a schedule does not read back equal");
     for (const Vector& w : schedule) {
       const std::string line = format_preferences({w});
-      fuzz::check(parse_preference(line.substr(0, line.size() - 1), objectives, "--pref") == w, "a preference does not read back");
+      fuzz::check(parse_preference(line.substr(0, line.size() - 1), objectives, "--pref") == w,
+                  "a preference does not read back");
     }
   } catch (const PreferenceError& e) {
     fuzz::check_one_line(e.what());

@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "json_fields.h"
-
 #include "rpb/worlds/checksum.h"
 
 namespace rpb {
@@ -17,7 +16,6 @@ namespace {
 
 constexpr char kMagic[8] = {'R', 'P', 'B', 'C', 'S', '\r', '\n', '\x1a'};
 static_assert(std::endian::native == std::endian::little, "coverage files are little-endian");
-
 
 template <class T>
 void put(std::string& out, T v) {
@@ -103,15 +101,20 @@ Vector from_list(const std::vector<double>& values) {
 }  // namespace
 
 std::string encode_coverage_set(const CoverageSet& set) {
-  nlohmann::ordered_json header = {{"world", set.world}, {"world_version", set.world_version},
-                                   {"algorithm", set.algorithm}, {"state", state_encoding_name(set.state)}};
+  nlohmann::ordered_json header = {{"world", set.world},
+                                   {"world_version", set.world_version},
+                                   {"algorithm", set.algorithm},
+                                   {"state", state_encoding_name(set.state)}};
   const QTable* first = set.policies.empty() ? nullptr : &set.policies.front().table;
   header["states"] = first ? first->states : 0;
   header["actions"] = first ? first->actions : 0;
   header["objectives"] = first ? first->objectives : 0;
   nlohmann::ordered_json policies = nlohmann::ordered_json::array();
   for (const SteppingStone& p : set.policies)
-    policies.push_back({{"w", to_list(p.w)}, {"beta", p.beta}, {"value", to_list(p.value)}, {"threshold", to_list(p.threshold)}});
+    policies.push_back({{"w", to_list(p.w)},
+                        {"beta", p.beta},
+                        {"value", to_list(p.value)},
+                        {"threshold", to_list(p.threshold)}});
   header["policies"] = policies;
   const std::string text = header.dump();
 
@@ -154,12 +157,14 @@ CoverageSet decode_coverage_set(const std::string& bytes, const std::string& sou
   const std::string name = quote_path(source);
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     throw CoverageFileError(fmt::format("{}: not a coverage-set file", name));
-  if (bytes.size() < sizeof kMagic + 4 + 8) throw CoverageFileError(fmt::format("{}: truncated coverage-set file", name));
+  if (bytes.size() < sizeof kMagic + 4 + 8)
+    throw CoverageFileError(fmt::format("{}: truncated coverage-set file", name));
   std::uint32_t version = 0;
   std::memcpy(&version, bytes.data() + sizeof kMagic, 4);
   if (version != kCoverageFormatVersion && version != 1)
-    throw CoverageFileError(fmt::format("{}: coverage-set format version {}; this build reads versions 1 to {}", name,
-                                        version, kCoverageFormatVersion));
+    throw CoverageFileError(
+        fmt::format("{}: coverage-set format version {}; this build reads versions 1 to {}", name, version,
+                    kCoverageFormatVersion));
   const std::size_t body = bytes.size() - 8;
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + body, 8);
@@ -187,23 +192,29 @@ CoverageSet decode_coverage_set(const std::string& bytes, const std::string& sou
     if (!policies.is_array()) in.fail("bad header: 'policies' must be a list");
     // Check the declared sizes against the bytes that are there and the memory they would take,
     // before allocating any table.
-    const auto per_entry = static_cast<std::uint64_t>(actions) * static_cast<std::uint64_t>(1 + objectives) * 8;
-    const std::uint64_t least = 8 * static_cast<std::uint64_t>(1 + objectives) + 4;  // a policy with no visited state
+    const auto per_entry =
+        static_cast<std::uint64_t>(actions) * static_cast<std::uint64_t>(1 + objectives) * 8;
+    const std::uint64_t least =
+        8 * static_cast<std::uint64_t>(1 + objectives) + 4;  // a policy with no visited state
     if (policies.size() > in.left() / least)
-      in.fail(fmt::format("the header declares {} policies; the file holds bytes for at most {}", policies.size(), in.left() / least));
+      in.fail(fmt::format("the header declares {} policies; the file holds bytes for at most {}",
+                          policies.size(), in.left() / least));
     const std::uint64_t memory = policies.size() * static_cast<std::uint64_t>(states) * (per_entry + 1);
     if (memory > kMaxCoverageTableBytes)
-      in.fail(fmt::format("{} policies of {} states would take {} bytes; the limit is {}", policies.size(), states, memory,
-                          kMaxCoverageTableBytes));
+      in.fail(fmt::format("{} policies of {} states would take {} bytes; the limit is {}", policies.size(),
+                          states, memory, kMaxCoverageTableBytes));
     for (const auto& p : policies) {
       const auto w = jf::numbers(p, "w", kMaxObjectives);
       if (static_cast<int>(w.size()) != objectives) in.fail("a preference has the wrong number of weights");
       const auto value = jf::numbers(p, "value", static_cast<std::size_t>(objectives));
       const auto threshold = jf::numbers(p, "threshold", static_cast<std::size_t>(objectives));
-      SteppingStone stone{.w = from_list(w), .beta = jf::number(p, "beta"), .value = from_list(value),
+      SteppingStone stone{.w = from_list(w),
+                          .beta = jf::number(p, "beta"),
+                          .value = from_list(value),
                           .threshold = from_list(threshold)};
       WorldSpec shape{.objectives = std::vector<std::string>(static_cast<std::size_t>(objectives)),
-                      .state_count = states, .action_count = actions};
+                      .state_count = states,
+                      .action_count = actions};
       const double init_scalar = in.finite();
       Vector init_vector(objectives);
       for (int k = 0; k < objectives; ++k) init_vector[k] = in.finite();
@@ -217,7 +228,8 @@ CoverageSet decode_coverage_set(const std::string& bytes, const std::string& sou
       for (std::uint32_t i = 0; i < rows; ++i) {
         const auto s = in.get<std::uint32_t>();
         if (s >= static_cast<std::uint32_t>(states)) in.fail("a state index is out of range");
-        if (static_cast<std::int64_t>(s) <= previous) in.fail("stored rows are not in increasing order of state");
+        if (static_cast<std::int64_t>(s) <= previous)
+          in.fail("stored rows are not in increasing order of state");
         previous = s;
         const int si = static_cast<int>(s);
         const std::uint8_t visited = version == 1 ? 1 : in.get<std::uint8_t>();
@@ -239,7 +251,8 @@ CoverageSet decode_coverage_set(const std::string& bytes, const std::string& sou
 CoverageSet read_coverage_set(const std::string& path) {
   std::string bytes;
   try {
-    bytes = read_input_file(path, kMaxCoverageFileBytes, "coverage-set file", std::string_view(kMagic, sizeof kMagic));
+    bytes = read_input_file(path, kMaxCoverageFileBytes, "coverage-set file",
+                            std::string_view(kMagic, sizeof kMagic));
   } catch (const InputError& e) {
     throw CoverageFileError(e.what());
   }

@@ -20,8 +20,10 @@ int hamming_bin(double w) {
 double distance(Distance kind, const Vector& a, const Vector& b) {
   assert(a.size() == b.size());
   switch (kind) {
-    case Distance::kEuclidean: return (a - b).norm();
-    case Distance::kManhattan: return (a - b).cwiseAbs().sum();
+    case Distance::kEuclidean:
+      return (a - b).norm();
+    case Distance::kManhattan:
+      return (a - b).cwiseAbs().sum();
     case Distance::kCosine: {
       const double norms = a.norm() * b.norm();
       if (norms == 0) return a == b ? 0.0 : 1.0;
@@ -39,10 +41,14 @@ double distance(Distance kind, const Vector& a, const Vector& b) {
 
 double max_distance(Distance kind, int) {
   switch (kind) {
-    case Distance::kEuclidean: return std::sqrt(2.0);
-    case Distance::kManhattan: return 2.0;
-    case Distance::kCosine: return 1.0;
-    case Distance::kHamming: return 1.0;
+    case Distance::kEuclidean:
+      return std::sqrt(2.0);
+    case Distance::kManhattan:
+      return 2.0;
+    case Distance::kCosine:
+      return 1.0;
+    case Distance::kHamming:
+      return 1.0;
   }
   return 0.0;
 }
@@ -57,10 +63,14 @@ std::optional<Distance> parse_distance(std::string_view name) {
 
 std::string_view distance_name(Distance kind) {
   switch (kind) {
-    case Distance::kEuclidean: return "euclidean";
-    case Distance::kHamming: return "hamming";
-    case Distance::kCosine: return "cosine";
-    case Distance::kManhattan: return "manhattan";
+    case Distance::kEuclidean:
+      return "euclidean";
+    case Distance::kHamming:
+      return "hamming";
+    case Distance::kCosine:
+      return "cosine";
+    case Distance::kManhattan:
+      return "manhattan";
   }
   return "?";
 }

@@ -10,13 +10,14 @@ namespace rpb {
 /// every transition. With `explore`, each action is uniformly random with probability `epsilon`
 /// (one draw per action, also when epsilon is 0, so that a seed's stream does not depend on it).
 template <class Choose, class Learn>
-Episode episode_loop(World& world, int start, int actions, int objectives, bool explore, double epsilon, Rng& rng,
-                     Choose choose, Learn learn) {
+Episode episode_loop(World& world, int start, int actions, int objectives, bool explore, double epsilon,
+                     Rng& rng, Choose choose, Learn learn) {
   Episode ep{.returns = Vector::Zero(objectives)};
   int s = start;
   for (;;) {
-    const int a = (explore && rng.chance(epsilon)) ? static_cast<int>(rng.below(static_cast<std::uint32_t>(actions)))
-                                                    : choose(s);
+    const int a = (explore && rng.chance(epsilon))
+                      ? static_cast<int>(rng.below(static_cast<std::uint32_t>(actions)))
+                      : choose(s);
     const StepResult r = world.step(a);
     ep.returns += r.reward;
     ++ep.steps;

@@ -18,7 +18,9 @@ using Json = nlohmann::ordered_json;
 namespace jf = json_fields;
 
 // A name field of an experiment file, and a list of them.
-std::string name_field(const jf::Json& j, std::string_view key) { return jf::name(j, key, kMaxExperimentNameBytes); }
+std::string name_field(const jf::Json& j, std::string_view key) {
+  return jf::name(j, key, kMaxExperimentNameBytes);
+}
 std::vector<std::string> names_field(const jf::Json& j, std::string_view key) {
   constexpr std::size_t kMaxNames = 64;
   return jf::names(j, key, kMaxNames, kMaxExperimentNameBytes);
@@ -34,11 +36,12 @@ const InitChoice kInitChoices[] = {{"optimistic", {.kind = InitKind::kOptimistic
                                    {"random", kPaperInit},
                                    {"random-bounds", {.kind = InitKind::kRandom, .bounds = true}}};
 
-const Algorithm kComparisonAlgorithms[] = {Algorithm::kRpb, Algorithm::kRfpb, Algorithm::kOls, Algorithm::kTlo,
-                                           Algorithm::kSql};
-const Robustness kMetrics[] = {Robustness::kStability, Robustness::kIod, Robustness::kCv, Robustness::kEntropy,
-                               Robustness::kRegret};
-const Distance kDistances[] = {Distance::kEuclidean, Distance::kHamming, Distance::kCosine, Distance::kManhattan};
+const Algorithm kComparisonAlgorithms[] = {Algorithm::kRpb, Algorithm::kRfpb, Algorithm::kOls,
+                                           Algorithm::kTlo, Algorithm::kSql};
+const Robustness kMetrics[] = {Robustness::kStability, Robustness::kIod, Robustness::kCv,
+                               Robustness::kEntropy, Robustness::kRegret};
+const Distance kDistances[] = {Distance::kEuclidean, Distance::kHamming, Distance::kCosine,
+                               Distance::kManhattan};
 
 // The paper's threshold grid, 0.05 .. 0.50 in Euclidean units.
 constexpr int kPhiSteps = 10;
@@ -46,7 +49,8 @@ double phi_step(int k) { return k * 5 / 100.0; }  // 0.05 k, without the roundin
 
 double largest_change(Distance d, const std::vector<Vector>& schedule) {
   double largest = 0;
-  for (std::size_t k = 1; k < schedule.size(); ++k) largest = std::max(largest, distance(d, schedule[k], schedule[k - 1]));
+  for (std::size_t k = 1; k < schedule.size(); ++k)
+    largest = std::max(largest, distance(d, schedule[k], schedule[k - 1]));
   return largest;
 }
 
@@ -64,11 +68,13 @@ std::vector<double> phi_grid(Distance d, const std::vector<Vector>& schedule) {
 // Why a cell's RPB or RFPB would never bootstrap on its schedule, or empty.
 std::string degenerate(const Cell& cell) {
   if (cell.random_schedule > 0) return {};
-  const int changes = bootstrapping_changes(cell.config.algorithm, learner_config(cell.config), cell.config.preferences);
+  const int changes =
+      bootstrapping_changes(cell.config.algorithm, learner_config(cell.config), cell.config.preferences);
   if (changes != 0) return {};
   return cell.config.algorithm == Algorithm::kRpb
-             ? fmt::format("no change of the schedule hands over another policy under a {} distance above phi {:.4g}",
-                           distance_name(cell.config.rpb.distance), cell.config.rpb.phi)
+             ? fmt::format(
+                   "no change of the schedule hands over another policy under a {} distance above phi {:.4g}",
+                   distance_name(cell.config.rpb.distance), cell.config.rpb.phi)
              : "no change of the schedule leaves its fuzzy region for one holding another policy";
 }
 
@@ -84,7 +90,8 @@ bool same_decisions(const RpbConfig& a, const RpbConfig& b, const std::vector<Ve
     for (std::size_t y = 0; y < n; ++y) {
       da.push_back(distance(a.distance, schedule[x], schedule[y]));
       db.push_back(distance(b.distance, schedule[x], schedule[y]));
-      if ((da.back() > a.phi) != (db.back() > b.phi) || (da.back() <= a.phi) != (db.back() <= b.phi)) return false;
+      if ((da.back() > a.phi) != (db.back() > b.phi) || (da.back() <= a.phi) != (db.back() <= b.phi))
+        return false;
     }
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j)
@@ -94,7 +101,9 @@ bool same_decisions(const RpbConfig& a, const RpbConfig& b, const std::vector<Ve
 }
 
 // The experiments whose runs share seeds: the sweeps, and each other experiment on its own.
-std::string seed_family(const std::string& experiment) { return is_sweep(experiment) ? "sweeps" : experiment; }
+std::string seed_family(const std::string& experiment) {
+  return is_sweep(experiment) ? "sweeps" : experiment;
+}
 
 // Marks each RPB cell whose runs equal an earlier cell's in the same world and seed family (same
 // seeds, same decisions): such a cell is not run again.
@@ -104,17 +113,18 @@ void mark_twins(std::vector<Cell>& cells) {
     if (b.config.algorithm != Algorithm::kRpb || b.random_schedule > 0 || !b.skipped.empty()) continue;
     for (std::size_t i = 0; i < j; ++i) {
       const Cell& a = cells[i];
-      if (!a.runs_itself() || a.config.algorithm != Algorithm::kRpb || a.random_schedule > 0 || a.runs != b.runs ||
-          a.world != b.world || seed_family(a.experiment) != seed_family(b.experiment))
+      if (!a.runs_itself() || a.config.algorithm != Algorithm::kRpb || a.random_schedule > 0 ||
+          a.runs != b.runs || a.world != b.world || seed_family(a.experiment) != seed_family(b.experiment))
         continue;
       RunConfig same = a.config;  // a's config with b's distance and threshold: all else must agree
       same.rpb.distance = b.config.rpb.distance;
       same.rpb.phi = b.config.rpb.phi;
-      const bool rest_equal = same.rpb.robustness == b.config.rpb.robustness && same.sql == b.config.sql &&
-                              same.world.state == b.config.world.state && same.preferences == b.config.preferences &&
-                              same.world.random_layout == b.config.world.random_layout &&
-                              same.world.relocation.every_episodes == b.config.world.relocation.every_episodes &&
-                              same.quality == b.config.quality;
+      const bool rest_equal =
+          same.rpb.robustness == b.config.rpb.robustness && same.sql == b.config.sql &&
+          same.world.state == b.config.world.state && same.preferences == b.config.preferences &&
+          same.world.random_layout == b.config.world.random_layout &&
+          same.world.relocation.every_episodes == b.config.world.relocation.every_episodes &&
+          same.quality == b.config.quality;
       if (rest_equal && same_decisions(a.config.rpb, b.config.rpb, b.config.preferences)) {
         b.same_as = a.experiment + "/" + a.condition;
         break;
@@ -139,8 +149,8 @@ RunConfig base_config(const ExperimentPlan& plan, const Scale& scale, const std:
 }
 
 // The cells of one experiment in one world.
-std::vector<Cell> experiment_cells(const ExperimentPlan& plan, const std::string& experiment, const std::string& world,
-                                   const SweepMean& sweeps) {
+std::vector<Cell> experiment_cells(const ExperimentPlan& plan, const std::string& experiment,
+                                   const std::string& world, const SweepMean& sweeps) {
   const Scale scale = *scale_named(plan.scale);
   const RunConfig base = base_config(plan, scale, world);
   std::vector<Cell> cells;
@@ -195,8 +205,8 @@ std::vector<Cell> experiment_cells(const ExperimentPlan& plan, const std::string
   } else if (experiment == "init") {
     const RpbChoice choice = comparison_rpb(plan, world, sweeps);
     for (const char* setting : {"stationary", "nonstationary"})
-      for (Algorithm a : {Algorithm::kRpb, Algorithm::kRfpb, Algorithm::kSql, Algorithm::kSqlKeep, Algorithm::kOls,
-                          Algorithm::kTlo})
+      for (Algorithm a : {Algorithm::kRpb, Algorithm::kRfpb, Algorithm::kSql, Algorithm::kSqlKeep,
+                          Algorithm::kOls, Algorithm::kTlo})
         for (const InitChoice& init : kInitChoices) {
           RunConfig c = comparison(base, a, std::string_view(setting) == "nonstationary");
           if (a == Algorithm::kRpb) c.rpb = choice.rpb;
@@ -226,17 +236,26 @@ bool is_sweep(std::string_view e) { return e == "phi" || e == "robustness" || e 
 std::optional<Scale> scale_named(std::string_view name) {
   if (name == "paper") return Scale{};
   if (name == "quick")
-    return Scale{.name = "quick", .sweep_runs = 2, .comparison_runs = 2, .episodes = 40, .window = 10, .eval_episodes = 3,
+    return Scale{.name = "quick",
+                 .sweep_runs = 2,
+                 .comparison_runs = 2,
+                 .episodes = 40,
+                 .window = 10,
+                 .eval_episodes = 3,
                  .convergence = {.min_episodes = 100, .block = 50, .eval_episodes = 3, .max_episodes = 300},
-                 .ols_iterations = 8, .tlo_thresholds = 3};
+                 .ols_iterations = 8,
+                 .tlo_thresholds = 3};
   return std::nullopt;
 }
 
 namespace plan_fields {
 
 Json settings(const ExperimentPlan& p) {
-  return {{"backend", backend_name(p.backend)}, {"scale", p.scale}, {"config", preset_name(p.preset)},
-          {"seed", p.seed}, {"ticks_per_action", p.ticks_per_action}};
+  return {{"backend", backend_name(p.backend)},
+          {"scale", p.scale},
+          {"config", preset_name(p.preset)},
+          {"seed", p.seed},
+          {"ticks_per_action", p.ticks_per_action}};
 }
 
 void read_settings(const jf::Json& j, ExperimentPlan& p) {
@@ -300,7 +319,8 @@ ExperimentPlan plan_settings(const ExperimentPlan& plan) {
 std::string plan_difference(const ExperimentPlan& recorded, const ExperimentPlan& wanted) {
   const Json theirs = plan_json(recorded), ours = plan_json(wanted);
   for (const auto& [key, value] : ours.items())
-    if (theirs.at(key) != value) return fmt::format("{} {}, not {}", key, field_text(theirs.at(key)), field_text(value));
+    if (theirs.at(key) != value)
+      return fmt::format("{} {}, not {}", key, field_text(theirs.at(key)), field_text(value));
   return {};
 }
 
@@ -328,10 +348,12 @@ RpbChoice comparison_rpb(const ExperimentPlan& plan, const std::string& world, c
   std::optional<double> best_metric;
   for (const Cell& c : sweep_cells) {
     if (c.experiment != "robustness") continue;
-    if (c.config.rpb.robustness == Robustness::kRegret || !c.skipped.empty()) continue;  // regret needs the optimum
+    if (c.config.rpb.robustness == Robustness::kRegret || !c.skipped.empty())
+      continue;  // regret needs the optimum
     const auto score = sweeps(c, "sum_median");
     if (!score) return fallback;
-    if (!best_metric || *score > *best_metric) best_metric = score, best.rpb.robustness = c.config.rpb.robustness;
+    if (!best_metric || *score > *best_metric)
+      best_metric = score, best.rpb.robustness = c.config.rpb.robustness;
   }
   std::optional<double> best_loss;
   for (const Cell& c : sweep_cells) {

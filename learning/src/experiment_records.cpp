@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <limits>
-#include <tuple>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "json_fields.h"
 #include "plan_fields.h"
@@ -44,7 +44,9 @@ std::string csv_field(const std::string& text) {
 }
 
 // A number as the CSVs write it (shortest round-trip form); empty for a missing value.
-std::string cell_text(const std::vector<double>& v, std::size_t k) { return k < v.size() ? fmt::format("{}", v[k]) : ""; }
+std::string cell_text(const std::vector<double>& v, std::size_t k) {
+  return k < v.size() ? fmt::format("{}", v[k]) : "";
+}
 
 }  // namespace
 
@@ -63,12 +65,24 @@ int UnitRecord::bootstraps() const {
   return n;
 }
 
-UnitRecord unit_record(const ExperimentPlan& plan, const Cell& cell, int run, const RunConfig& c, const RunResult& r) {
-  UnitRecord u{.experiment = cell.experiment, .world = cell.world, .condition = cell.condition, .run = run,
-               .seed = r.seed, .plan = plan_settings(plan), .algorithm = std::string(algorithm_name(c.algorithm)),
-               .init = initial_values_name(c.sql.init), .state = std::string(state_encoding_name(c.world.state)),
-               .gamma_c = r.gamma_c, .gamma_l = r.gamma_l, .loss = r.loss, .greedy_start = r.greedy_start,
-               .greedy_end = r.greedy_end, .greedy_loss = r.greedy_loss, .bootstrapped = r.bootstrapped,
+UnitRecord unit_record(const ExperimentPlan& plan, const Cell& cell, int run, const RunConfig& c,
+                       const RunResult& r) {
+  UnitRecord u{.experiment = cell.experiment,
+               .world = cell.world,
+               .condition = cell.condition,
+               .run = run,
+               .seed = r.seed,
+               .plan = plan_settings(plan),
+               .algorithm = std::string(algorithm_name(c.algorithm)),
+               .init = initial_values_name(c.sql.init),
+               .state = std::string(state_encoding_name(c.world.state)),
+               .gamma_c = r.gamma_c,
+               .gamma_l = r.gamma_l,
+               .loss = r.loss,
+               .greedy_start = r.greedy_start,
+               .greedy_end = r.greedy_end,
+               .greedy_loss = r.greedy_loss,
+               .bootstrapped = r.bootstrapped,
                .quality = r.quality};
   if (c.algorithm == Algorithm::kRpb) {
     u.rpb_phi = c.rpb.phi;
@@ -87,13 +101,27 @@ UnitRecord unit_record(const ExperimentPlan& plan, const Cell& cell, int run, co
 }
 
 std::string encode_unit(const UnitRecord& u) {
-  Json j = {{"experiment", u.experiment}, {"world", u.world}, {"condition", u.condition}, {"run", u.run},
-            {"seed", u.seed}, {"plan", plan_fields::settings(u.plan)}, {"algorithm", u.algorithm}, {"init", u.init}, {"state", u.state},
-            {"preferences", u.preferences}, {"gamma_c", u.gamma_c}, {"gamma_l", u.gamma_l}, {"loss", u.loss},
-            {"median", u.median}, {"greedy_start", u.greedy_start}, {"greedy_end", u.greedy_end},
-            {"greedy_loss", u.greedy_loss}, {"bootstrapped", u.bootstrapped}};
-  j["rpb"] = u.rpb_distance.empty() ? Json(nullptr)
-                                    : Json{{"phi", u.rpb_phi}, {"distance", u.rpb_distance}, {"robustness", u.rpb_robustness}};
+  Json j = {{"experiment", u.experiment},
+            {"world", u.world},
+            {"condition", u.condition},
+            {"run", u.run},
+            {"seed", u.seed},
+            {"plan", plan_fields::settings(u.plan)},
+            {"algorithm", u.algorithm},
+            {"init", u.init},
+            {"state", u.state},
+            {"preferences", u.preferences},
+            {"gamma_c", u.gamma_c},
+            {"gamma_l", u.gamma_l},
+            {"loss", u.loss},
+            {"median", u.median},
+            {"greedy_start", u.greedy_start},
+            {"greedy_end", u.greedy_end},
+            {"greedy_loss", u.greedy_loss},
+            {"bootstrapped", u.bootstrapped}};
+  j["rpb"] = u.rpb_distance.empty()
+                 ? Json(nullptr)
+                 : Json{{"phi", u.rpb_phi}, {"distance", u.rpb_distance}, {"robustness", u.rpb_robustness}};
   j["quality"] = nullptr;
   if (u.quality) {
     const std::vector<double> values = quality_values(*u.quality);
@@ -108,13 +136,23 @@ UnitRecord decode_unit(std::string_view text, std::string_view source) {
   const auto prefs = static_cast<std::size_t>(kMaxPreferences);
   try {
     const jf::Json j = jf::parse(text);
-    const auto name = [&](const jf::Json& o, std::string_view key) { return jf::name(o, key, kMaxExperimentNameBytes); };
-    UnitRecord u{.experiment = name(j, "experiment"), .world = name(j, "world"), .condition = name(j, "condition"),
-                 .run = static_cast<int>(jf::integer(j, "run", 0, kMaxRun)), .seed = jf::unsigned_integer(j, "seed"),
-                 .algorithm = name(j, "algorithm"), .init = name(j, "init"), .state = name(j, "state"),
-                 .gamma_c = jf::numbers(j, "gamma_c", prefs), .gamma_l = jf::numbers(j, "gamma_l", prefs),
-                 .loss = jf::numbers(j, "loss", prefs), .median = jf::numbers(j, "median", prefs),
-                 .greedy_start = jf::numbers(j, "greedy_start", prefs), .greedy_end = jf::numbers(j, "greedy_end", prefs),
+    const auto name = [&](const jf::Json& o, std::string_view key) {
+      return jf::name(o, key, kMaxExperimentNameBytes);
+    };
+    UnitRecord u{.experiment = name(j, "experiment"),
+                 .world = name(j, "world"),
+                 .condition = name(j, "condition"),
+                 .run = static_cast<int>(jf::integer(j, "run", 0, kMaxRun)),
+                 .seed = jf::unsigned_integer(j, "seed"),
+                 .algorithm = name(j, "algorithm"),
+                 .init = name(j, "init"),
+                 .state = name(j, "state"),
+                 .gamma_c = jf::numbers(j, "gamma_c", prefs),
+                 .gamma_l = jf::numbers(j, "gamma_l", prefs),
+                 .loss = jf::numbers(j, "loss", prefs),
+                 .median = jf::numbers(j, "median", prefs),
+                 .greedy_start = jf::numbers(j, "greedy_start", prefs),
+                 .greedy_end = jf::numbers(j, "greedy_end", prefs),
                  .greedy_loss = jf::numbers(j, "greedy_loss", prefs)};
     try {
       plan_fields::read_settings(jf::field(j, "plan"), u.plan);
@@ -149,10 +187,13 @@ UnitRecord decode_unit(std::string_view text, std::string_view source) {
         throw jf::FieldError("the preferences have different numbers of weights");
     if (u.gamma_c.size() != p || u.gamma_l.size() != p || u.median.size() != p || u.loss.size() != p - 1 ||
         u.bootstrapped.size() != p - 1)
-      throw jf::FieldError("'gamma_c', 'gamma_l' and 'median' need one entry per preference, 'loss' and 'bootstrapped' one per change");
+      throw jf::FieldError(
+          "'gamma_c', 'gamma_l' and 'median' need one entry per preference, 'loss' and 'bootstrapped' one "
+          "per change");
     if (!(u.greedy_end.empty() && u.greedy_start.empty() && u.greedy_loss.empty()) &&
         (u.greedy_end.size() != p || u.greedy_start.size() != p || u.greedy_loss.size() != p - 1))
-      throw jf::FieldError("the greedy lists need one entry per preference ('greedy_loss' one per change) or none");
+      throw jf::FieldError(
+          "the greedy lists need one entry per preference ('greedy_loss' one per change) or none");
     return u;
   } catch (const jf::FieldError& e) {
     throw ExperimentFileError(fmt::format("{}: not a valid unit record: {}", quote_path(source), e.what()));
@@ -176,8 +217,8 @@ std::optional<UnitRecord> read_unit(const std::string& path) {
 std::string plan_mismatch(const UnitRecord& u, const ExperimentPlan& plan, std::string_view path) {
   const Cell cell{.experiment = u.experiment, .world = u.world, .condition = u.condition};
   if (path != unit_path(cell, u.run))
-    return fmt::format("the record of another unit (run {} of {}/{}/{})", u.run, excerpt(u.experiment), excerpt(u.world),
-                       excerpt(u.condition));
+    return fmt::format("the record of another unit (run {} of {}/{}/{})", u.run, excerpt(u.experiment),
+                       excerpt(u.world), excerpt(u.condition));
   if (const std::string d = plan_difference(u.plan, plan_settings(plan)); !d.empty())
     return fmt::format("a run of another plan ({})", d);
   if (const std::uint64_t seed = unit_seed(plan, cell, u.run); u.seed != seed)
@@ -193,15 +234,19 @@ std::string unit_mismatch(const UnitRecord& u, const ExperimentPlan& plan, const
     return fmt::format("a run of another plan ({} {}, not {})", what, excerpt(theirs), ours);
   };
   const RunConfig& c = cell.config;
-  if (u.algorithm != algorithm_name(c.algorithm)) return differs("algorithm", u.algorithm, algorithm_name(c.algorithm));
-  if (u.init != initial_values_name(c.sql.init)) return differs("initial values", u.init, initial_values_name(c.sql.init));
-  if (u.state != state_encoding_name(c.world.state)) return differs("state encoding", u.state, state_encoding_name(c.world.state));
+  if (u.algorithm != algorithm_name(c.algorithm))
+    return differs("algorithm", u.algorithm, algorithm_name(c.algorithm));
+  if (u.init != initial_values_name(c.sql.init))
+    return differs("initial values", u.init, initial_values_name(c.sql.init));
+  if (u.state != state_encoding_name(c.world.state))
+    return differs("state encoding", u.state, state_encoding_name(c.world.state));
   // A twin's RPB settings are not its records' (they are its twin's, checked with the twin).
   if (cell.same_as.empty() && c.algorithm == Algorithm::kRpb) {
     const auto rpb = [](std::string_view distance, double phi, std::string_view robustness) {
       return fmt::format("{} phi {} {}", distance, phi, robustness);
     };
-    const std::string theirs = u.rpb_distance.empty() ? "none" : rpb(u.rpb_distance, u.rpb_phi, u.rpb_robustness);
+    const std::string theirs =
+        u.rpb_distance.empty() ? "none" : rpb(u.rpb_distance, u.rpb_phi, u.rpb_robustness);
     const std::string ours = rpb(distance_name(c.rpb.distance), c.rpb.phi, robustness_name(c.rpb.robustness));
     if (theirs != ours) return differs("RPB", theirs, ours);
   }
@@ -236,7 +281,8 @@ Aggregates aggregate(const ExperimentPlan& plan, const std::vector<Cell>& cells,
     if (!cell.same_as.empty()) {  // the twin's runs, under this cell's names and RPB settings
       const auto [experiment, condition] = cell.source();
       for (std::size_t t = 0; t < c; ++t)
-        if (cells[t].experiment == experiment && cells[t].world == cell.world && cells[t].condition == condition)
+        if (cells[t].experiment == experiment && cells[t].world == cell.world &&
+            cells[t].condition == condition)
           twin_records = records[t];
       for (UnitRecord& u : twin_records) {
         u.experiment = cell.experiment, u.condition = cell.condition;
@@ -246,8 +292,11 @@ Aggregates aggregate(const ExperimentPlan& plan, const std::vector<Cell>& cells,
       }
     }
     const std::vector<UnitRecord>& runs = cell.same_as.empty() ? records[c] : twin_records;
-    Json out = {{"experiment", cell.experiment}, {"world", cell.world}, {"condition", cell.condition},
-                {"algorithm", algorithm_name(cell.config.algorithm)}, {"init", initial_values_name(cell.config.sql.init)},
+    Json out = {{"experiment", cell.experiment},
+                {"world", cell.world},
+                {"condition", cell.condition},
+                {"algorithm", algorithm_name(cell.config.algorithm)},
+                {"init", initial_values_name(cell.config.sql.init)},
                 {"state", state_encoding_name(cell.config.world.state)}};
     if (!cell.skipped.empty()) {
       out["skipped"] = cell.skipped;
@@ -275,9 +324,9 @@ Aggregates aggregate(const ExperimentPlan& plan, const std::vector<Cell>& cells,
                                       csv_field(u.init), u.run, p);
         for (std::size_t k = 0; k < objectives; ++k) row += "," + cell_text(u.preferences[p], k);
         const std::string boot = p > 0 ? fmt::format("{}", u.bootstrapped[p - 1]) : "";
-        row += fmt::format(",{},{},{},{},{},{},{},{}\n", u.gamma_c[p], u.gamma_l[p], p > 0 ? cell_text(u.loss, p - 1) : "",
-                           u.median[p], cell_text(u.greedy_start, p), cell_text(u.greedy_end, p),
-                           p > 0 ? cell_text(u.greedy_loss, p - 1) : "", boot);
+        row += fmt::format(",{},{},{},{},{},{},{},{}\n", u.gamma_c[p], u.gamma_l[p],
+                           p > 0 ? cell_text(u.loss, p - 1) : "", u.median[p], cell_text(u.greedy_start, p),
+                           cell_text(u.greedy_end, p), p > 0 ? cell_text(u.greedy_loss, p - 1) : "", boot);
         prefs_csv += row;
       }
     }
@@ -293,7 +342,8 @@ Aggregates aggregate(const ExperimentPlan& plan, const std::vector<Cell>& cells,
                          {"max", boots.empty() ? 0 : *high},
                          {"changes", runs.empty() ? 0 : runs.front().bootstrapped.size()}};
     if (cell.config.algorithm == Algorithm::kRpb)
-      out["rpb"] = {{"phi", cell.config.rpb.phi}, {"distance", distance_name(cell.config.rpb.distance)},
+      out["rpb"] = {{"phi", cell.config.rpb.phi},
+                    {"distance", distance_name(cell.config.rpb.distance)},
                     {"robustness", robustness_name(cell.config.rpb.robustness)}};
     results["cells"].push_back(out);
   }

@@ -57,7 +57,8 @@ std::int64_t integer(const Json& object, std::string_view key, std::int64_t min,
 std::uint64_t unsigned_integer(const Json& object, std::string_view key) {
   const Json& v = field(object, key);
   if (v.is_number_unsigned()) return v.get<std::uint64_t>();
-  if (v.is_number_integer() && v.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(v.get<std::int64_t>());
+  if (v.is_number_integer() && v.get<std::int64_t>() >= 0)
+    return static_cast<std::uint64_t>(v.get<std::int64_t>());
   fail(key, "must be a whole number >= 0");
 }
 
@@ -77,11 +78,13 @@ std::vector<double> numbers(const Json& object, std::string_view key, std::size_
   return out;
 }
 
-std::vector<std::string> texts(const Json& object, std::string_view key, std::size_t max_count, std::size_t max_bytes) {
+std::vector<std::string> texts(const Json& object, std::string_view key, std::size_t max_count,
+                               std::size_t max_bytes) {
   std::vector<std::string> out;
   for (const Json& v : array(object, key, max_count)) {
     if (!v.is_string()) fail(key, "must hold strings");
-    if (v.get_ref<const std::string&>().size() > max_bytes) fail(key, fmt::format("holds a string longer than {} bytes", max_bytes));
+    if (v.get_ref<const std::string&>().size() > max_bytes)
+      fail(key, fmt::format("holds a string longer than {} bytes", max_bytes));
     out.push_back(v.get<std::string>());
   }
   return out;
@@ -93,7 +96,8 @@ std::string name(const Json& object, std::string_view key, std::size_t max_bytes
   return s;
 }
 
-std::vector<std::string> names(const Json& object, std::string_view key, std::size_t max_count, std::size_t max_bytes) {
+std::vector<std::string> names(const Json& object, std::string_view key, std::size_t max_count,
+                               std::size_t max_bytes) {
   std::vector<std::string> list = texts(object, key, max_count, max_bytes);
   if (list.empty()) throw FieldError(fmt::format("'{}' must not be empty", key));
   for (const std::string& s : list)

@@ -43,12 +43,14 @@ std::string text(const Json& object, std::string_view key, std::size_t max_bytes
 std::vector<double> numbers(const Json& object, std::string_view key, std::size_t max_count);
 
 /// An array of at most `max_count` strings of at most `max_bytes` bytes each.
-std::vector<std::string> texts(const Json& object, std::string_view key, std::size_t max_count, std::size_t max_bytes);
+std::vector<std::string> texts(const Json& object, std::string_view key, std::size_t max_count,
+                               std::size_t max_bytes);
 
 /// A non-empty string field of at most `max_bytes` bytes.
 std::string name(const Json& object, std::string_view key, std::size_t max_bytes);
 
 /// A non-empty array of at most `max_count` non-empty strings of at most `max_bytes` bytes each.
-std::vector<std::string> names(const Json& object, std::string_view key, std::size_t max_count, std::size_t max_bytes);
+std::vector<std::string> names(const Json& object, std::string_view key, std::size_t max_count,
+                               std::size_t max_bytes);
 
 }  // namespace rpb::json_fields

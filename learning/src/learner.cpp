@@ -1,12 +1,12 @@
 #include "rpb/learning/learner.h"
 
-#include "rpb/learning/offline.h"
-#include "rpb/learning/rfpb.h"
-
 #include <fmt/format.h>
 
 #include <limits>
 #include <stdexcept>
+
+#include "rpb/learning/offline.h"
+#include "rpb/learning/rfpb.h"
 
 namespace rpb {
 
@@ -22,12 +22,18 @@ std::optional<Algorithm> parse_algorithm(std::string_view name) {
 
 std::string_view algorithm_name(Algorithm algorithm) {
   switch (algorithm) {
-    case Algorithm::kRpb: return "rpb";
-    case Algorithm::kSql: return "sql";
-    case Algorithm::kSqlKeep: return "sql-keep";
-    case Algorithm::kOls: return "ols";
-    case Algorithm::kTlo: return "tlo";
-    case Algorithm::kRfpb: return "rfpb";
+    case Algorithm::kRpb:
+      return "rpb";
+    case Algorithm::kSql:
+      return "sql";
+    case Algorithm::kSqlKeep:
+      return "sql-keep";
+    case Algorithm::kOls:
+      return "ols";
+    case Algorithm::kTlo:
+      return "tlo";
+    case Algorithm::kRfpb:
+      return "rfpb";
   }
   return "?";
 }
@@ -74,11 +80,12 @@ void check_regret_oracle(Robustness kind, const RpbConfig& rpb) {
     throw std::invalid_argument("the regret metric needs the optimal policy's return (exact planning)");
 }
 
-double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w, const WorldSpec& spec,
-                         const RpbConfig& rpb, const Layout* layout) {
+double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w,
+                         const WorldSpec& spec, const RpbConfig& rpb, const Layout* layout) {
   if (recent.empty()) return -std::numeric_limits<double>::infinity();
   RobustnessInputs inputs{.return_min = w.dot(spec.return_min), .return_max = w.dot(spec.return_max)};
-  if (kind == Robustness::kRegret && rpb.optimal_return && layout) inputs.optimal_return = rpb.optimal_return(w, *layout);
+  if (kind == Robustness::kRegret && rpb.optimal_return && layout)
+    inputs.optimal_return = rpb.optimal_return(w, *layout);
   return robustness(kind, recent, inputs);
 }
 
@@ -100,8 +107,8 @@ class SqlLearner final : public Learner {
   }
   int act(int state, Rng& rng) const override { return table_.greedy(state, rng); }
   CoverageSet finish(std::span<const double>) override {
-    CoverageSet set{.world = spec_.name, .world_version = spec_.version,
-                    .algorithm = keep_ ? "sql-keep" : "sql"};
+    CoverageSet set{
+        .world = spec_.name, .world_version = spec_.version, .algorithm = keep_ ? "sql-keep" : "sql"};
     set.policies.push_back({.table = table_, .w = w_, .beta = 0.0});
     return set;
   }
@@ -169,19 +176,25 @@ class RpbLearner final : public Learner {
 
 std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec, const LearnerConfig& config,
                                       std::uint64_t init_seed) {
-  if (const std::string problem = sql_config_problem(config.sql); !problem.empty()) throw std::invalid_argument(problem);
+  if (const std::string problem = sql_config_problem(config.sql); !problem.empty())
+    throw std::invalid_argument(problem);
   switch (algorithm) {
-    case Algorithm::kSql: return std::make_unique<SqlLearner>(spec, config.sql, false, init_seed);
-    case Algorithm::kSqlKeep: return std::make_unique<SqlLearner>(spec, config.sql, true, init_seed);
+    case Algorithm::kSql:
+      return std::make_unique<SqlLearner>(spec, config.sql, false, init_seed);
+    case Algorithm::kSqlKeep:
+      return std::make_unique<SqlLearner>(spec, config.sql, true, init_seed);
     case Algorithm::kRpb: {
       const std::string problem = rpb_config_problem(config.rpb, static_cast<int>(spec.objectives.size()));
       if (!problem.empty()) throw std::invalid_argument(problem);
       check_regret_oracle(config.rpb.robustness, config.rpb);
       return std::make_unique<RpbLearner>(spec, config.sql, config.rpb, init_seed);
     }
-    case Algorithm::kOls: return make_ols_learner(spec, config, init_seed);
-    case Algorithm::kTlo: return make_tlo_learner(spec, config, init_seed);
-    case Algorithm::kRfpb: return make_rfpb_learner(spec, config, init_seed);
+    case Algorithm::kOls:
+      return make_ols_learner(spec, config, init_seed);
+    case Algorithm::kTlo:
+      return make_tlo_learner(spec, config, init_seed);
+    case Algorithm::kRfpb:
+      return make_rfpb_learner(spec, config, init_seed);
   }
   throw std::invalid_argument("unknown algorithm");
 }
@@ -199,7 +212,8 @@ int rpb_handovers(const RpbConfig& rpb, const std::vector<Vector>& schedule, std
     return rpb_handovers(rpb, schedule, k + 1, set, budget);
   if (--budget < 0) {
     int rest = 0;
-    for (std::size_t j = k; j < schedule.size(); ++j) rest += distance(rpb.distance, schedule[j], schedule[j - 1]) > rpb.phi;
+    for (std::size_t j = k; j < schedule.size(); ++j)
+      rest += distance(rpb.distance, schedule[j], schedule[j - 1]) > rpb.phi;
     return rest;
   }
   // The current policy is stored in a new region, or else compared with the region's policy:
@@ -226,7 +240,8 @@ int rpb_handovers(const RpbConfig& rpb, const std::vector<Vector>& schedule, std
 
 }  // namespace
 
-int bootstrapping_changes(Algorithm algorithm, const LearnerConfig& config, const std::vector<Vector>& schedule) {
+int bootstrapping_changes(Algorithm algorithm, const LearnerConfig& config,
+                          const std::vector<Vector>& schedule) {
   if (algorithm == Algorithm::kRfpb) return rfpb_handovers(config.rfpb, schedule);
   if (algorithm != Algorithm::kRpb || schedule.size() < 2) return algorithm == Algorithm::kRpb ? 0 : -1;
   CoverageSet set;

@@ -12,10 +12,12 @@
 namespace rpb {
 
 int stone_action(const SteppingStone& stone, int state, Rng& rng) {
-  return stone.threshold.size() > 0 ? tlo_choice(stone.table, state, stone.threshold, rng) : stone.table.greedy(state, rng);
+  return stone.threshold.size() > 0 ? tlo_choice(stone.table, state, stone.threshold, rng)
+                                    : stone.table.greedy(state, rng);
 }
 
-Vector evaluate_policy(World& world, const std::function<int(int, Rng&)>& act, double gamma, int episodes, Rng& rng) {
+Vector evaluate_policy(World& world, const std::function<int(int, Rng&)>& act, double gamma, int episodes,
+                       Rng& rng) {
   const auto m = static_cast<Eigen::Index>(world.spec().objectives.size());
   Vector total = Vector::Zero(m);
   for (int e = 0; e < episodes; ++e) {
@@ -33,7 +35,8 @@ Vector evaluate_policy(World& world, const std::function<int(int, Rng&)>& act, d
 }
 
 Vector train_until_converged(const ConvergenceConfig& c, const std::function<void()>& learn,
-                             const std::function<Vector()>& evaluate, const std::function<double(const Vector&)>& score) {
+                             const std::function<Vector()>& evaluate,
+                             const std::function<double(const Vector&)>& score) {
   Vector value;
   double last = std::numeric_limits<double>::quiet_NaN();
   int stable = 0;
@@ -57,7 +60,8 @@ namespace {
 // What OLS and TLO share: a stored set, the execution phase, and the coverage set they return.
 class OfflineLearner : public Learner {
  public:
-  OfflineLearner(const WorldSpec& spec, const LearnerConfig& config, std::string name, std::uint64_t init_seed)
+  OfflineLearner(const WorldSpec& spec, const LearnerConfig& config, std::string name,
+                 std::uint64_t init_seed)
       : spec_(spec), config_(config), init_rng_(init_seed) {
     set_ = {.world = spec.name, .world_version = spec.version, .algorithm = std::move(name)};
   }
@@ -73,7 +77,9 @@ class OfflineLearner : public Learner {
       // Continue as SQ-L under w from the stored value vectors.
       for (std::size_t e = 0; e < table_.q.size(); ++e) {
         double q = 0;
-        for (int k = 0; k < table_.objectives; ++k) q += w[k] * table_.qv[e * static_cast<std::size_t>(table_.objectives) + static_cast<std::size_t>(k)];
+        for (int k = 0; k < table_.objectives; ++k)
+          q +=
+              w[k] * table_.qv[e * static_cast<std::size_t>(table_.objectives) + static_cast<std::size_t>(k)];
         table_.q[e] = q;
       }
       table_.init_scalar = w.dot(table_.init_vector);
@@ -120,18 +126,19 @@ class OlsLearner final : public OfflineLearner {
       const Vector w = interior_weight(corner, config_.offline.ols_weight_floor);
       QTable table = initial_table(spec_, w, sql.init, init_rng_);
       const Vector value = train_until_converged(
-          config_.offline.convergence,
-          [&] { learn_episode(world, world.reset(), table, w, sql, rng); },
+          config_.offline.convergence, [&] { learn_episode(world, world.reset(), table, w, sql, rng); },
           [&] {
-            return evaluate_policy(world, [&](int s, Rng& r) { return table.greedy(s, r); }, sql.gamma,
-                                   config_.offline.convergence.eval_episodes, rng);
+            return evaluate_policy(
+                world, [&](int s, Rng& r) { return table.greedy(s, r); }, sql.gamma,
+                config_.offline.convergence.eval_episodes, rng);
           },
           [&](const Vector& v) { return w.dot(v); });
       return std::pair<Vector, QTable>{value, std::move(table)};
     };
     const int objectives = static_cast<int>(spec_.objectives.size());
-    for (auto& point : ols<QTable>(objectives, solve,
-                                   {.epsilon = config_.offline.ols_epsilon, .max_iterations = config_.offline.ols_max_iterations}))
+    for (auto& point : ols<QTable>(
+             objectives, solve,
+             {.epsilon = config_.offline.ols_epsilon, .max_iterations = config_.offline.ols_max_iterations}))
       set_.policies.push_back({.table = std::move(point.policy), .w = point.weight, .value = point.value});
   }
 
@@ -156,15 +163,17 @@ class TloLearner final : public OfflineLearner {
           config_.offline.convergence,
           [&] { tlo_learn_episode(world, world.reset(), table, c, config_.sql, rng); },
           [&] {
-            return evaluate_policy(world, [&](int s, Rng& r) { return tlo_choice(table, s, c, r); }, config_.sql.gamma,
-                                   config_.offline.convergence.eval_episodes, rng);
+            return evaluate_policy(
+                world, [&](int s, Rng& r) { return tlo_choice(table, s, c, r); }, config_.sql.gamma,
+                config_.offline.convergence.eval_episodes, rng);
           },
           [](const Vector& v) { return v.sum(); });
-      return SteppingStone{.table = std::move(table), .w = Vector::Constant(m, 1.0 / m), .value = value, .threshold = c};
+      return SteppingStone{
+          .table = std::move(table), .w = Vector::Constant(m, 1.0 / m), .value = value, .threshold = c};
     };
     const double inf = std::numeric_limits<double>::infinity();
-    const double high = train(inf).value[0];   // objective 0 first
-    const double low = train(-inf).value[0];   // the last objective first
+    const double high = train(inf).value[0];  // objective 0 first
+    const double low = train(-inf).value[0];  // the last objective first
     const int count = config_.offline.tlo_thresholds;
     for (int k = 0; k < count; ++k) {
       const double t = count > 1 ? low + (high - low) * k / (count - 1) : high;
@@ -180,14 +189,17 @@ class TloLearner final : public OfflineLearner {
 
 }  // namespace
 
-std::unique_ptr<Learner> make_ols_learner(const WorldSpec& spec, const LearnerConfig& config, std::uint64_t init_seed) {
+std::unique_ptr<Learner> make_ols_learner(const WorldSpec& spec, const LearnerConfig& config,
+                                          std::uint64_t init_seed) {
   const double floor = config.offline.ols_weight_floor;
   if (!(floor >= 0 && floor * static_cast<double>(spec.objectives.size()) < 1))
-    throw std::invalid_argument(fmt::format("OLS's weight floor must be in [0, 1/{}), got {}", spec.objectives.size(), floor));
+    throw std::invalid_argument(
+        fmt::format("OLS's weight floor must be in [0, 1/{}), got {}", spec.objectives.size(), floor));
   return std::make_unique<OlsLearner>(spec, config, init_seed);
 }
 
-std::unique_ptr<Learner> make_tlo_learner(const WorldSpec& spec, const LearnerConfig& config, std::uint64_t init_seed) {
+std::unique_ptr<Learner> make_tlo_learner(const WorldSpec& spec, const LearnerConfig& config,
+                                          std::uint64_t init_seed) {
   if (config.offline.tlo_thresholds < 1) throw std::invalid_argument("TLO needs at least one threshold");
   return std::make_unique<TloLearner>(spec, config, init_seed);
 }

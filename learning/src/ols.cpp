@@ -21,7 +21,8 @@ void for_each_subset(int n, int k, Visit visit) {
     while (i >= 0 && idx[static_cast<std::size_t>(i)] == n - k + i) --i;
     if (i < 0) return;
     ++idx[static_cast<std::size_t>(i)];
-    for (int j = i + 1; j < k; ++j) idx[static_cast<std::size_t>(j)] = idx[static_cast<std::size_t>(j - 1)] + 1;
+    for (int j = i + 1; j < k; ++j)
+      idx[static_cast<std::size_t>(j)] = idx[static_cast<std::size_t>(j - 1)] + 1;
   }
 }
 
@@ -68,7 +69,7 @@ std::vector<Vector> corner_weights(const std::vector<Vector>& values, int object
   const int rows = objectives + static_cast<int>(values.size());
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, d);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows);
-  for (int m = 0; m < objectives - 1; ++m) A(m, m) = -1.0;  // -w_m <= 0
+  for (int m = 0; m < objectives - 1; ++m) A(m, m) = -1.0;              // -w_m <= 0
   for (int m = 0; m < objectives - 1; ++m) A(objectives - 1, m) = 1.0;  // sum w_m <= 1
   b[objectives - 1] = 1.0;
   for (std::size_t k = 0; k < values.size(); ++k) {
@@ -97,7 +98,8 @@ std::vector<Vector> corner_weights(const std::vector<Vector>& values, int object
   return corners;
 }
 
-double optimistic_value(const Vector& w, const std::vector<Vector>& visited, const std::vector<double>& found) {
+double optimistic_value(const Vector& w, const std::vector<Vector>& visited,
+                        const std::vector<double>& found) {
   const int d = static_cast<int>(w.size());
   Eigen::MatrixXd A(static_cast<Eigen::Index>(visited.size()), d);
   Eigen::VectorXd b(static_cast<Eigen::Index>(visited.size()));

@@ -13,8 +13,8 @@
 
 namespace rpb {
 
-void parallel_for(int count, int jobs, const std::function<void(int)>& task, const std::function<void()>& tick,
-                  std::chrono::milliseconds period) {
+void parallel_for(int count, int jobs, const std::function<void(int)>& task,
+                  const std::function<void()>& tick, std::chrono::milliseconds period) {
   if (jobs < 1) throw std::invalid_argument("the number of jobs must be at least 1");
   if (count <= 0) {
     if (tick) tick();
@@ -81,18 +81,18 @@ bool spin_until(const Ready& ready) {
 }  // namespace
 
 struct WorkerPool::Shared {
-  std::mutex mutex;                  // guards the sleeps, `failure` and the start of a batch
-  std::condition_variable wake;      // a batch began, or the pool stops
-  std::condition_variable done;      // the last worker left a batch
-  std::mutex batch;                  // one batch at a time
+  std::mutex mutex;                          // guards the sleeps, `failure` and the start of a batch
+  std::condition_variable wake;              // a batch began, or the pool stops
+  std::condition_variable done;              // the last worker left a batch
+  std::mutex batch;                          // one batch at a time
   std::atomic<std::uint64_t> generation{0};  // batches begun
   std::atomic<bool> stopping{false};
-  std::atomic<int> busy{0};          // workers that have not yet left the current batch
+  std::atomic<int> busy{0};  // workers that have not yet left the current batch
   // The current batch.
   const std::function<void(int, int)>* task = nullptr;
   int count = 0;
   int block = 1;
-  std::atomic<int> next{0};          // the first index not yet taken
+  std::atomic<int> next{0};  // the first index not yet taken
   std::exception_ptr failure;
   std::vector<std::thread> workers;
 

@@ -26,13 +26,19 @@ std::vector<CcsPoint> exact_ccs(const Layout& layout, double gamma) {
   for (int m = 0; m < objectives; ++m)
     scale = std::max(scale, value_at(Vector::Unit(objectives, m)).cwiseAbs().maxCoeff());
   const double tolerance = kExactCcsTolerance * scale;
-  const auto found = ols<int>(objectives, [&](const Vector& w) { return std::pair<Vector, int>{value_at(w), 0}; },
-                              OlsConfig{.epsilon = tolerance});
+  const auto found = ols<int>(
+      objectives,
+      [&](const Vector& w) {
+        return std::pair<Vector, int>{value_at(w), 0};
+      },
+      OlsConfig{.epsilon = tolerance});
   std::vector<Vector> values;
   for (const auto& f : found) values.push_back(f.value);
   std::vector<CcsPoint> ccs;
-  for (const Vector& v : values) ccs.push_back({.value = v, .weight_from = Vector::Constant(objectives, 2.0),
-                                                .weight_to = Vector::Constant(objectives, -1.0)});
+  for (const Vector& v : values)
+    ccs.push_back({.value = v,
+                   .weight_from = Vector::Constant(objectives, 2.0),
+                   .weight_to = Vector::Constant(objectives, -1.0)});
   // Each corner of the final envelope extends the range of every point that attains it there.
   for (const Vector& c : corner_weights(values, objectives)) {
     const double top = envelope(values, c);
@@ -43,7 +49,8 @@ std::vector<CcsPoint> exact_ccs(const Layout& layout, double gamma) {
       if (c[0] > p.weight_to[0]) p.weight_to = c;
     }
   }
-  std::sort(ccs.begin(), ccs.end(), [](const CcsPoint& a, const CcsPoint& b) { return a.weight_from[0] < b.weight_from[0]; });
+  std::sort(ccs.begin(), ccs.end(),
+            [](const CcsPoint& a, const CcsPoint& b) { return a.weight_from[0] < b.weight_from[0]; });
   return ccs;
 }
 

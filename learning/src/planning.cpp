@@ -19,14 +19,17 @@ std::string planning_problem(const Layout& layout) {
     return e.what();
   }
   if (const double work = model->work(); work > kPlanningBudget)
-    return fmt::format("planning over this {}x{} {} layout would take about {:.3g} outcome evaluations per preference, "
-                       "beyond the budget of {:.3g}", layout.rows, layout.cols, excerpt(layout.world), work, kPlanningBudget);
+    return fmt::format(
+        "planning over this {}x{} {} layout would take about {:.3g} outcome evaluations per preference, "
+        "beyond the budget of {:.3g}",
+        layout.rows, layout.cols, excerpt(layout.world), work, kPlanningBudget);
   return {};
 }
 
 Plan plan(const Layout& layout, const Vector& w, double gamma) {
   if (!(gamma >= 0 && gamma <= 1)) throw std::invalid_argument("gamma must be in [0, 1]");
-  if (const std::string problem = planning_problem(layout); !problem.empty()) throw std::invalid_argument(problem);
+  if (const std::string problem = planning_problem(layout); !problem.empty())
+    throw std::invalid_argument(problem);
   const auto model = planning_model(layout);
   const int objectives = model->objectives();
   const int extras = model->states();
@@ -49,21 +52,25 @@ Plan plan(const Layout& layout, const Vector& w, double gamma) {
           double q = 0;
           Vector qv = Vector::Zero(objectives);
           for (const PlannedOutcome& o : outcomes) {
-            const std::size_t k = static_cast<std::size_t>(o.cell) * static_cast<std::size_t>(extras) + static_cast<std::size_t>(o.state);
+            const std::size_t k = static_cast<std::size_t>(o.cell) * static_cast<std::size_t>(extras) +
+                                  static_cast<std::size_t>(o.state);
             q += o.p * w.dot(o.reward);
             qv += o.p * o.reward;
             if (!o.terminal) {
               q += o.p * gamma * next_s[k];
-              for (std::size_t j = 0; j < m; ++j) qv[static_cast<Eigen::Index>(j)] += o.p * gamma * next_v[k * m + j];
+              for (std::size_t j = 0; j < m; ++j)
+                qv[static_cast<Eigen::Index>(j)] += o.p * gamma * next_v[k * m + j];
             }
           }
           // Among equally good actions prefer the higher sum of objectives, so that extremum
           // weights (where an objective is ignored) give no weakly dominated value vector.
           const double tol = kPlanTieTolerance * (1.0 + std::abs(q));
-          if (q > best + tol || (q >= best - tol && qv.sum() > best_v.sum() + kPlanTieTolerance * (1.0 + std::abs(qv.sum()))))
+          if (q > best + tol ||
+              (q >= best - tol && qv.sum() > best_v.sum() + kPlanTieTolerance * (1.0 + std::abs(qv.sum()))))
             best = q, best_v = qv;
         }
-        const std::size_t k = static_cast<std::size_t>(cell) * static_cast<std::size_t>(extras) + static_cast<std::size_t>(x);
+        const std::size_t k =
+            static_cast<std::size_t>(cell) * static_cast<std::size_t>(extras) + static_cast<std::size_t>(x);
         now_s[k] = best;
         for (std::size_t j = 0; j < m; ++j) now_v[k * m + j] = best_v[static_cast<Eigen::Index>(j)];
       }

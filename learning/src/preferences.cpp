@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -14,7 +14,8 @@
 namespace rpb {
 
 std::string preference_problem(const Vector& w, int objectives) {
-  if (w.size() != objectives) return fmt::format("has {} weights; the world has {} objectives", w.size(), objectives);
+  if (w.size() != objectives)
+    return fmt::format("has {} weights; the world has {} objectives", w.size(), objectives);
   double sum = 0;
   for (Eigen::Index i = 0; i < w.size(); ++i) {
     if (!std::isfinite(w[i])) return "has a weight that is not a finite number";
@@ -65,12 +66,14 @@ std::string split_weights(std::string_view text, std::vector<double>& weights) {
     for (std::size_t from = 0;;) {
       const std::size_t to = std::min(text.find_first_of(",;", from), text.size());
       fields.push_back(trim(text.substr(from, to - from)));
-      if (fields.back().empty()) return "preference has an empty weight (two separators in a row, or one at an end)";
+      if (fields.back().empty())
+        return "preference has an empty weight (two separators in a row, or one at an end)";
       if (to == text.size()) break;
       from = to + 1;
     }
   } else {
-    for (std::size_t b = text.find_first_not_of(kBlanks); b != std::string_view::npos; b = text.find_first_not_of(kBlanks, b)) {
+    for (std::size_t b = text.find_first_not_of(kBlanks); b != std::string_view::npos;
+         b = text.find_first_not_of(kBlanks, b)) {
       const std::size_t e = std::min(text.find_first_of(kBlanks, b), text.size());
       fields.push_back(text.substr(b, e - b));
       b = e;
@@ -166,7 +169,8 @@ std::vector<Vector> resolve_preferences(std::string_view spec, const std::string
   if (spec.rfind("random:", 0) == 0) {
     const auto count = parse_count(spec.substr(7));
     if (!count || *count < 1 || *count > static_cast<std::uint64_t>(kMaxPreferences))
-      throw PreferenceError(fmt::format("--prefs random:N needs a whole N from 1 to {}, got '{}'", kMaxPreferences, excerpt(spec)));
+      throw PreferenceError(fmt::format("--prefs random:N needs a whole N from 1 to {}, got '{}'",
+                                        kMaxPreferences, excerpt(spec)));
     return random_preferences(static_cast<int>(*count), objectives, seed);
   }
   return read_preferences(std::string(spec), objectives);

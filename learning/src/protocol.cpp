@@ -6,11 +6,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rpb/learning/offline.h"
+#include "rpb/learning/parallel.h"
 #include "rpb/learning/pareto.h"
 #include "rpb/learning/planning.h"
 #include "rpb/learning/preferences.h"
-#include "rpb/learning/offline.h"
-#include "rpb/learning/parallel.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/rng.h"
 
@@ -24,7 +24,9 @@ LearnerConfig learner_config(const RunConfig& c) {
   LearnerConfig lc{.sql = c.sql, .rpb = c.rpb, .offline = c.offline, .rfpb = c.rfpb};
   if (!lc.rpb.optimal_return) {
     // The window's returns are undiscounted, so the optimum they are compared with is too.
-    lc.rpb.optimal_return = [](const Vector& w, const Layout& layout) { return plan(layout, w, 1.0).scalarized; };
+    lc.rpb.optimal_return = [](const Vector& w, const Layout& layout) {
+      return plan(layout, w, 1.0).scalarized;
+    };
   }
   return lc;
 }
@@ -37,7 +39,8 @@ std::string run_config_problem(const RunConfig& c, const WorldSpec& spec) {
       return fmt::format("preference {} {}", i + 1, p);
   if (c.episodes_per_preference < 1) return "episodes per preference must be at least 1";
   if (c.window < 0 || c.window > c.episodes_per_preference)
-    return fmt::format("the window must be 1 to {} episodes (the episodes per preference)", c.episodes_per_preference);
+    return fmt::format("the window must be 1 to {} episodes (the episodes per preference)",
+                       c.episodes_per_preference);
   if (c.eval_episodes < 0) return "greedy evaluation episodes must not be negative";
   if (const std::string p = sql_config_problem(c.sql); !p.empty()) return p;
   if (c.algorithm == Algorithm::kRpb)
@@ -48,16 +51,19 @@ std::string run_config_problem(const RunConfig& c, const WorldSpec& spec) {
       for (std::size_t k = 1; k < c.preferences.size(); ++k)
         largest = std::max(largest, distance(c.rpb.distance, c.preferences[k], c.preferences[k - 1]));
       if (largest <= c.rpb.phi)
-        return fmt::format("RPB would never bootstrap: no change of the schedule has a {} distance above phi {} "
-                           "(the largest is {:.4g}); choose a smaller phi",
-                           distance_name(c.rpb.distance), c.rpb.phi, largest);
-      return fmt::format("RPB would never bootstrap: every change with a {} distance above phi {} hands back the "
-                         "policy just stored (it would be SQ-L keeping its policy); choose a smaller phi",
-                         distance_name(c.rpb.distance), c.rpb.phi);
+        return fmt::format(
+            "RPB would never bootstrap: no change of the schedule has a {} distance above phi {} "
+            "(the largest is {:.4g}); choose a smaller phi",
+            distance_name(c.rpb.distance), c.rpb.phi, largest);
+      return fmt::format(
+          "RPB would never bootstrap: every change with a {} distance above phi {} hands back the "
+          "policy just stored (it would be SQ-L keeping its policy); choose a smaller phi",
+          distance_name(c.rpb.distance), c.rpb.phi);
     }
-    return fmt::format("RFPB would never bootstrap: no change of the schedule leaves its region for one holding "
-                       "another policy (membership threshold {}); choose a larger threshold or more regions",
-                       c.rfpb.membership);
+    return fmt::format(
+        "RFPB would never bootstrap: no change of the schedule leaves its region for one holding "
+        "another policy (membership threshold {}); choose a larger threshold or more regions",
+        c.rfpb.membership);
   }
   if (c.quality_episodes < 1) return "quality evaluation needs at least one episode";
   if (c.hypervolume_reference && c.hypervolume_reference->size() != objectives)
@@ -67,7 +73,9 @@ std::string run_config_problem(const RunConfig& c, const WorldSpec& spec) {
   const bool regret = (c.algorithm == Algorithm::kRpb && c.rpb.robustness == Robustness::kRegret) ||
                       (c.algorithm == Algorithm::kRfpb && c.rfpb.robustness == Robustness::kRegret);
   if (regret || (c.quality && learns_coverage_set(c.algorithm)))
-    if (const std::string p = planning_problem(c.world.layout ? *c.world.layout : canonical_layout(c.world.name)); !p.empty())
+    if (const std::string p =
+            planning_problem(c.world.layout ? *c.world.layout : canonical_layout(c.world.name));
+        !p.empty())
       return fmt::format("{} (the {} plans over it)", p, regret ? "regret metric" : "coverage-set quality");
   return {};
 }
@@ -77,21 +85,32 @@ bool learns_coverage_set(Algorithm a) {
 }
 
 const std::vector<std::string>& quality_names() {
-  static const std::vector<std::string> names = {"hypervolume", "true_hypervolume", "expected_utility",
-                                                 "true_expected_utility", "max_utility_loss", "cardinality",
-                                                 "true_cardinality"};
+  static const std::vector<std::string> names = {
+      "hypervolume",      "true_hypervolume", "expected_utility", "true_expected_utility",
+      "max_utility_loss", "cardinality",      "true_cardinality"};
   return names;
 }
 
 std::vector<double> quality_values(const Quality& q) {
-  return {q.hypervolume, q.true_hypervolume, q.expected_utility, q.true_expected_utility,
-          q.max_utility_loss, static_cast<double>(q.cardinality), static_cast<double>(q.true_cardinality)};
+  return {q.hypervolume,
+          q.true_hypervolume,
+          q.expected_utility,
+          q.true_expected_utility,
+          q.max_utility_loss,
+          static_cast<double>(q.cardinality),
+          static_cast<double>(q.true_cardinality)};
 }
 
 Quality quality_from_values(const std::vector<double>& v) {
-  if (v.size() != quality_names().size()) throw std::invalid_argument("a quality record needs one value per measure");
-  return {.hypervolume = v[0], .true_hypervolume = v[1], .expected_utility = v[2], .true_expected_utility = v[3],
-          .max_utility_loss = v[4], .cardinality = static_cast<int>(v[5]), .true_cardinality = static_cast<int>(v[6])};
+  if (v.size() != quality_names().size())
+    throw std::invalid_argument("a quality record needs one value per measure");
+  return {.hypervolume = v[0],
+          .true_hypervolume = v[1],
+          .expected_utility = v[2],
+          .true_expected_utility = v[3],
+          .max_utility_loss = v[4],
+          .cardinality = static_cast<int>(v[5]),
+          .true_cardinality = static_cast<int>(v[6])};
 }
 
 namespace {
@@ -111,7 +130,8 @@ double mean_of(const std::vector<EpisodeRecord>& episodes, std::size_t from, std
 // The scalarized returns of the last `window` episodes before `end`.
 std::vector<double> tail_returns(const std::vector<EpisodeRecord>& episodes, std::size_t end, int window) {
   std::vector<double> out;
-  for (std::size_t i = end - static_cast<std::size_t>(window); i < end; ++i) out.push_back(episodes[i].scalarized);
+  for (std::size_t i = end - static_cast<std::size_t>(window); i < end; ++i)
+    out.push_back(episodes[i].scalarized);
   return out;
 }
 
@@ -119,8 +139,8 @@ std::vector<double> tail_returns(const std::vector<EpisodeRecord>& episodes, std
 std::vector<Vector> evaluate_set(World& world, const CoverageSet& set, const RunConfig& c, Rng& rng) {
   std::vector<Vector> values;
   for (const SteppingStone& p : set.policies)
-    values.push_back(evaluate_policy(world, [&](int s, Rng& r) { return stone_action(p, s, r); }, c.sql.gamma,
-                                     c.quality_episodes, rng));
+    values.push_back(evaluate_policy(
+        world, [&](int s, Rng& r) { return stone_action(p, s, r); }, c.sql.gamma, c.quality_episodes, rng));
   return values;
 }
 
@@ -149,7 +169,8 @@ Quality measure_quality(World& world, const CoverageSet& set, const RunConfig& c
 
 // The mean scalarized return under `w` of `episodes` greedy episodes of `learner`'s current
 // policy, in a copy of `world` frozen at its current layout (the learning world is untouched).
-double greedy_value(const World& world, const RunConfig& c, const Learner& learner, const Vector& w, std::uint64_t seed) {
+double greedy_value(const World& world, const RunConfig& c, const Learner& learner, const Vector& w,
+                    std::uint64_t seed) {
   WorldOptions frozen = c.world;
   frozen.layout = world.layout();
   frozen.random_layout = false;
@@ -158,7 +179,8 @@ double greedy_value(const World& world, const RunConfig& c, const Learner& learn
   auto copy = make_world(frozen);
   copy->reset(seed);
   Rng rng(derive_seed(seed, kEvalPolicySubstream));
-  const Vector v = evaluate_policy(*copy, [&](int s, Rng& r) { return learner.act(s, r); }, 1.0, c.eval_episodes, rng);
+  const Vector v = evaluate_policy(
+      *copy, [&](int s, Rng& r) { return learner.act(s, r); }, 1.0, c.eval_episodes, rng);
   return w.dot(v);
 }
 
@@ -168,7 +190,8 @@ RunResult run_with_progress(const RunConfig& c, std::uint64_t seed, std::atomic<
                             const std::atomic<bool>* stop) {
   auto world = make_world(c.world);
   const WorldSpec& spec = world->spec();
-  if (const std::string problem = run_config_problem(c, spec); !problem.empty()) throw std::invalid_argument(problem);
+  if (const std::string problem = run_config_problem(c, spec); !problem.empty())
+    throw std::invalid_argument(problem);
   auto learner = make_learner(c.algorithm, spec, learner_config(c), derive_seed(seed, kInitStream));
   Rng rng(derive_seed(seed, kLearnerStream));
   if (learner->has_offline_phase()) {
@@ -197,8 +220,11 @@ RunResult run_with_progress(const RunConfig& c, std::uint64_t seed, std::atomic<
       if (e == 0 && c.eval_episodes > 0)  // the policy the change handed over, before it learns
         result.greedy_start.push_back(greedy_value(*world, c, *learner, w, derive_seed(eval_seed, 2 * p)));
       const Episode ep = learner->episode(*world, start, rng);
-      result.episodes.push_back({.preference = static_cast<int>(p), .steps = ep.steps, .terminated = ep.terminated,
-                                 .scalarized = ep.scalarized, .returns = ep.returns});
+      result.episodes.push_back({.preference = static_cast<int>(p),
+                                 .steps = ep.steps,
+                                 .terminated = ep.terminated,
+                                 .scalarized = ep.scalarized,
+                                 .returns = ep.returns});
     }
     if (c.eval_episodes > 0) {
       result.greedy_end.push_back(greedy_value(*world, c, *learner, w, derive_seed(eval_seed, 2 * p + 1)));
@@ -223,10 +249,13 @@ RunResult run_with_progress(const RunConfig& c, std::uint64_t seed, std::atomic<
 
 }  // namespace
 
-RunResult run_once(const RunConfig& config, std::uint64_t seed) { return run_with_progress(config, seed, nullptr, nullptr); }
+RunResult run_once(const RunConfig& config, std::uint64_t seed) {
+  return run_with_progress(config, seed, nullptr, nullptr);
+}
 
 std::vector<RunResult> run_set(const RunConfig& config, int runs, std::uint64_t base_seed, int jobs,
-                               const std::function<void(const Progress&)>& on_progress, const std::atomic<bool>* stop) {
+                               const std::function<void(const Progress&)>& on_progress,
+                               const std::atomic<bool>* stop) {
   if (runs < 1) throw std::invalid_argument("the number of runs must be at least 1");
   if (jobs < 1) throw std::invalid_argument("the number of jobs must be at least 1");
   {  // Validate once, up front, so that a bad config fails before any thread starts.
@@ -250,8 +279,8 @@ std::vector<RunResult> run_set(const RunConfig& config, int runs, std::uint64_t 
       runs, jobs,
       [&](int i) {
         if (stop && stop->load()) throw RunSetStopped("the run set was stopped");
-        results[static_cast<std::size_t>(i)] =
-            run_with_progress(config, derive_seed(base_seed, static_cast<std::uint64_t>(i)), &episodes_done, stop);
+        results[static_cast<std::size_t>(i)] = run_with_progress(
+            config, derive_seed(base_seed, static_cast<std::uint64_t>(i)), &episodes_done, stop);
         done.fetch_add(1);
       },
       on_progress ? std::function<void()>(report) : std::function<void()>());

@@ -13,7 +13,8 @@ QTable QTable::filled(const WorldSpec& spec, const Vector& w, const Vector& vect
   t.q.assign(entries, t.init_scalar);
   t.qv.resize(entries * static_cast<std::size_t>(t.objectives));
   for (std::size_t e = 0; e < entries; ++e)
-    for (int k = 0; k < t.objectives; ++k) t.qv[e * static_cast<std::size_t>(t.objectives) + static_cast<std::size_t>(k)] = vector[k];
+    for (int k = 0; k < t.objectives; ++k)
+      t.qv[e * static_cast<std::size_t>(t.objectives) + static_cast<std::size_t>(k)] = vector[k];
   t.visited.assign(static_cast<std::size_t>(t.states), 0);
   return t;
 }

@@ -15,7 +15,8 @@ std::vector<Vector> fuzzy_centres(int objectives, int regions) {
     if (k == objectives - 1) {
       parts[static_cast<std::size_t>(k)] = left;
       Vector c(objectives);
-      for (int m = 0; m < objectives; ++m) c[m] = static_cast<double>(parts[static_cast<std::size_t>(m)]) / steps;
+      for (int m = 0; m < objectives; ++m)
+        c[m] = static_cast<double>(parts[static_cast<std::size_t>(m)]) / steps;
       centres.push_back(c);
       return;
     }
@@ -65,14 +66,16 @@ namespace {
 // The most changes from `k` on at which RFPB can hand over another policy, over both outcomes of
 // every robustness comparison; `occupied`: which regions hold a policy. Depth-first, `budget`
 // steps at most (beyond it the remaining significant changes are counted: an upper bound).
-int handovers_from(const RfpbConfig& config, const std::vector<Vector>& centres, const std::vector<Vector>& schedule,
-                   std::size_t k, const std::vector<bool>& occupied, int& budget) {
+int handovers_from(const RfpbConfig& config, const std::vector<Vector>& centres,
+                   const std::vector<Vector>& schedule, std::size_t k, const std::vector<bool>& occupied,
+                   int& budget) {
   if (k >= schedule.size()) return 0;
   if (!rfpb_significant(config, schedule[k - 1], schedule[k]))
     return handovers_from(config, centres, schedule, k + 1, occupied, budget);
   if (--budget < 0) {
     int rest = 0;
-    for (std::size_t j = k; j < schedule.size(); ++j) rest += rfpb_significant(config, schedule[j - 1], schedule[j]);
+    for (std::size_t j = k; j < schedule.size(); ++j)
+      rest += rfpb_significant(config, schedule[j - 1], schedule[j]);
     return rest;
   }
   const int home = rfpb_home_region(schedule[k - 1], centres, config.regions);
@@ -84,8 +87,10 @@ int handovers_from(const RfpbConfig& config, const std::vector<Vector>& centres,
     next[static_cast<std::size_t>(home)] = true;
     const int stored = replaces ? home : -1;
     bool another = false;
-    for (std::size_t r = 0; r < mu.size(); ++r) another = another || (next[r] && mu[r] > 0 && static_cast<int>(r) != stored);
-    best = std::max(best, static_cast<int>(another) + handovers_from(config, centres, schedule, k + 1, next, budget));
+    for (std::size_t r = 0; r < mu.size(); ++r)
+      another = another || (next[r] && mu[r] > 0 && static_cast<int>(r) != stored);
+    best = std::max(
+        best, static_cast<int>(another) + handovers_from(config, centres, schedule, k + 1, next, budget));
   }
   return best;
 }
@@ -104,9 +109,11 @@ namespace {
 class RfpbLearner final : public Learner {
  public:
   RfpbLearner(const WorldSpec& spec, const LearnerConfig& config, std::uint64_t init_seed)
-      : spec_(spec), config_(config),
+      : spec_(spec),
+        config_(config),
         centres_(fuzzy_centres(static_cast<int>(spec.objectives.size()), config.rfpb.regions)),
-        stored_(centres_.size()), init_rng_(init_seed) {}
+        stored_(centres_.size()),
+        init_rng_(init_seed) {}
 
   bool begin_preference(const Vector& w, std::span<const double> recent) override {
     bool bootstrapped = false;
@@ -194,7 +201,8 @@ class RfpbLearner final : public Learner {
 
 }  // namespace
 
-std::unique_ptr<Learner> make_rfpb_learner(const WorldSpec& spec, const LearnerConfig& config, std::uint64_t init_seed) {
+std::unique_ptr<Learner> make_rfpb_learner(const WorldSpec& spec, const LearnerConfig& config,
+                                           std::uint64_t init_seed) {
   if (config.rfpb.regions < 2) throw std::invalid_argument("RFPB needs at least two fuzzy regions");
   if (!(config.rfpb.membership > 0 && config.rfpb.membership <= 1))
     throw std::invalid_argument("RFPB's region membership threshold must be in (0, 1]");

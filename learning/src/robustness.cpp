@@ -18,9 +18,12 @@ double robustness(Robustness kind, std::span<const double> returns, const Robust
   variance /= n;
   const double sigma = std::sqrt(variance);
   switch (kind) {
-    case Robustness::kStability: return mean / (sigma + kRobustnessEpsilon);
-    case Robustness::kIod: return -variance / (mean + kRobustnessEpsilon);
-    case Robustness::kCv: return -sigma / (mean + kRobustnessEpsilon);
+    case Robustness::kStability:
+      return mean / (sigma + kRobustnessEpsilon);
+    case Robustness::kIod:
+      return -variance / (mean + kRobustnessEpsilon);
+    case Robustness::kCv:
+      return -sigma / (mean + kRobustnessEpsilon);
     case Robustness::kEntropy: {
       const double width = (in.return_max - in.return_min) / kEntropyBins;
       std::vector<int> counts(kEntropyBins, 0);
@@ -35,7 +38,8 @@ double robustness(Robustness kind, std::span<const double> returns, const Robust
       return -entropy;
     }
     case Robustness::kRegret:
-      if (!in.optimal_return) throw std::invalid_argument("the regret metric needs the optimal policy's return");
+      if (!in.optimal_return)
+        throw std::invalid_argument("the regret metric needs the optimal policy's return");
       return (mean + in.return_min) - *in.optimal_return;
   }
   return 0.0;
@@ -52,11 +56,16 @@ std::optional<Robustness> parse_robustness(std::string_view name) {
 
 std::string_view robustness_name(Robustness kind) {
   switch (kind) {
-    case Robustness::kStability: return "stability";
-    case Robustness::kIod: return "iod";
-    case Robustness::kCv: return "cv";
-    case Robustness::kEntropy: return "entropy";
-    case Robustness::kRegret: return "regret";
+    case Robustness::kStability:
+      return "stability";
+    case Robustness::kIod:
+      return "iod";
+    case Robustness::kCv:
+      return "cv";
+    case Robustness::kEntropy:
+      return "entropy";
+    case Robustness::kRegret:
+      return "regret";
   }
   return "?";
 }

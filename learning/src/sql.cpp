@@ -1,12 +1,11 @@
 #include "rpb/learning/sql.h"
 
-#include "episode_loop.h"
-
 #include <fmt/format.h>
 
 #include <cassert>
 #include <cmath>
 
+#include "episode_loop.h"
 #include "rpb/worlds/parse.h"
 #include "rpb/worlds/registry.h"
 
@@ -38,9 +37,12 @@ std::optional<InitialValues> parse_initial_values(std::string_view text) {
 
 std::string initial_values_name(const InitialValues& init) {
   switch (init.kind) {
-    case InitKind::kOptimistic: return "optimistic";
-    case InitKind::kZero: return "zero";
-    case InitKind::kRandom: return init.bounds ? "random:bounds" : fmt::format("random:{},{}", init.low, init.high);
+    case InitKind::kOptimistic:
+      return "optimistic";
+    case InitKind::kZero:
+      return "zero";
+    case InitKind::kRandom:
+      return init.bounds ? "random:bounds" : fmt::format("random:{},{}", init.low, init.high);
   }
   return "?";
 }
@@ -48,8 +50,10 @@ std::string initial_values_name(const InitialValues& init) {
 QTable initial_table(const WorldSpec& spec, const Vector& w, const InitialValues& init, Rng& rng) {
   const auto m = static_cast<Eigen::Index>(spec.objectives.size());
   switch (init.kind) {
-    case InitKind::kOptimistic: return QTable::filled(spec, w, spec.return_max);
-    case InitKind::kZero: return QTable::filled(spec, w, Vector::Zero(m));
+    case InitKind::kOptimistic:
+      return QTable::filled(spec, w, spec.return_max);
+    case InitKind::kZero:
+      return QTable::filled(spec, w, Vector::Zero(m));
     case InitKind::kRandom: {
       const Vector low = init.bounds ? spec.return_min : Vector::Constant(m, init.low);
       const Vector high = init.bounds ? spec.return_max : Vector::Constant(m, init.high);
@@ -69,12 +73,15 @@ QTable initial_table(const WorldSpec& spec, const Vector& w, const InitialValues
   return QTable::filled(spec, w, spec.return_max);
 }
 
-QTable initial_table(const WorldSpec& spec, const Vector& w) { return QTable::filled(spec, w, spec.return_max); }
+QTable initial_table(const WorldSpec& spec, const Vector& w) {
+  return QTable::filled(spec, w, spec.return_max);
+}
 
 Episode learn_episode(World& world, int start, QTable& table, const Vector& w, const SqlConfig& c, Rng& rng) {
   const int objectives = table.objectives;
   Episode ep = episode_loop(
-      world, start, table.actions, objectives, true, c.epsilon, rng, [&](int s) { return table.greedy(s, rng); },
+      world, start, table.actions, objectives, true, c.epsilon, rng,
+      [&](int s) { return table.greedy(s, rng); },
       [&](int s, int a, const StepResult& r) {
         const double rho = w.dot(r.reward);
         double* qv = table.vec(s, a);
@@ -86,7 +93,8 @@ Episode learn_episode(World& world, int start, QTable& table, const Vector& w, c
           const int next = table.greedy(r.state);
           const double* next_qv = table.vec(r.state, next);
           q += c.alpha * (rho + c.gamma * table.at(r.state, next) - q);
-          for (int k = 0; k < objectives; ++k) qv[k] += c.alpha * (r.reward[k] + c.gamma * next_qv[k] - qv[k]);
+          for (int k = 0; k < objectives; ++k)
+            qv[k] += c.alpha * (r.reward[k] + c.gamma * next_qv[k] - qv[k]);
         }
         table.visited[static_cast<std::size_t>(s)] = 1;
       });
@@ -95,8 +103,9 @@ Episode learn_episode(World& world, int start, QTable& table, const Vector& w, c
 }
 
 Episode greedy_episode(World& world, int start, const QTable& table, const Vector& w, Rng& rng) {
-  Episode ep = episode_loop(world, start, table.actions, table.objectives, false, 0.0, rng,
-                            [&](int s) { return table.greedy(s, rng); }, [](int, int, const StepResult&) {});
+  Episode ep = episode_loop(
+      world, start, table.actions, table.objectives, false, 0.0, rng,
+      [&](int s) { return table.greedy(s, rng); }, [](int, int, const StepResult&) {});
   ep.scalarized = w.dot(ep.returns);
   return ep;
 }

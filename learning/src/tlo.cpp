@@ -26,8 +26,10 @@ int tlo_choice(const QTable& t, int s, const Vector& thresholds, Rng& rng) {
   int best = 0, ties = 1;
   for (int a = 1; a < t.actions; ++a) {
     const int cmp = compare(t, s, a, best, thresholds);
-    if (cmp > 0) best = a, ties = 1;
-    else if (cmp == 0) ++ties;
+    if (cmp > 0)
+      best = a, ties = 1;
+    else if (cmp == 0)
+      ++ties;
   }
   if (ties == 1) return best;
   int pick = static_cast<int>(rng.below(static_cast<std::uint32_t>(ties)));
@@ -36,10 +38,12 @@ int tlo_choice(const QTable& t, int s, const Vector& thresholds, Rng& rng) {
   return best;
 }
 
-Episode tlo_learn_episode(World& world, int start, QTable& table, const Vector& thresholds, const SqlConfig& c, Rng& rng) {
+Episode tlo_learn_episode(World& world, int start, QTable& table, const Vector& thresholds,
+                          const SqlConfig& c, Rng& rng) {
   const int m = table.objectives;
   return episode_loop(
-      world, start, table.actions, m, true, c.epsilon, rng, [&](int s) { return tlo_choice(table, s, thresholds, rng); },
+      world, start, table.actions, m, true, c.epsilon, rng,
+      [&](int s) { return tlo_choice(table, s, thresholds, rng); },
       [&](int s, int a, const StepResult& r) {
         double* q = table.vec(s, a);
         if (r.terminated) {
@@ -53,8 +57,9 @@ Episode tlo_learn_episode(World& world, int start, QTable& table, const Vector& 
 }
 
 Episode tlo_greedy_episode(World& world, int start, const QTable& table, const Vector& thresholds, Rng& rng) {
-  return episode_loop(world, start, table.actions, table.objectives, false, 0.0, rng,
-                      [&](int s) { return tlo_choice(table, s, thresholds, rng); }, [](int, int, const StepResult&) {});
+  return episode_loop(
+      world, start, table.actions, table.objectives, false, 0.0, rng,
+      [&](int s) { return tlo_choice(table, s, thresholds, rng); }, [](int, int, const StepResult&) {});
 }
 
 }  // namespace rpb

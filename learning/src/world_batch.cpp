@@ -54,8 +54,8 @@ void WorldBatch::step(std::span<const std::int64_t> actions, const BatchOutput& 
   const int action_count = spec().action_count;
   for (std::size_t k = 0; k < actions.size(); ++k)
     if (!ended_[k] && (actions[k] < 0 || actions[k] >= action_count))
-      throw std::invalid_argument(
-          fmt::format("action {} of world {} is out of range (expected 0 to {})", actions[k], k, action_count - 1));
+      throw std::invalid_argument(fmt::format("action {} of world {} is out of range (expected 0 to {})",
+                                              actions[k], k, action_count - 1));
   const auto m = static_cast<std::size_t>(spec().objectives.size());
   pool_.run(size(), block_, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {

@@ -58,8 +58,8 @@ struct Scene::Impl {
 
     btVector3 inertia(0, 0, 0);
     agent_shape.calculateLocalInertia(static_cast<btScalar>(s.agent_mass), inertia);
-    btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(s.agent_mass), nullptr,
-                                                  &agent_shape, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(s.agent_mass), nullptr, &agent_shape,
+                                                  inertia);
     info.m_friction = 0;
     info.m_restitution = 0;
     info.m_linearDamping = 0;
@@ -85,8 +85,8 @@ struct Scene::Impl {
     const int manifolds = dispatcher.getNumManifolds();
     for (int m = 0; m < manifolds; ++m) {
       const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-      const btCollisionObject* other = manifold->getBody0() == agent.get() ? manifold->getBody1()
-                                                                           : manifold->getBody0();
+      const btCollisionObject* other =
+          manifold->getBody0() == agent.get() ? manifold->getBody1() : manifold->getBody0();
       const int index = other->getUserIndex();
       if (index < 0) continue;
       for (int p = 0; p < manifold->getNumContacts(); ++p) {
@@ -167,8 +167,7 @@ void Scene::place_agent(Vec3 position) {
   agent.setInterpolationAngularVelocity(btVector3(0, 0, 0));
   agent.clearForces();
   // Every pair involves the agent: dropping its pairs drops every manifold and warm-start impulse.
-  s.broadphase.getOverlappingPairCache()->cleanProxyFromPairs(agent.getBroadphaseHandle(),
-                                                              &s.dispatcher);
+  s.broadphase.getOverlappingPairCache()->cleanProxyFromPairs(agent.getBroadphaseHandle(), &s.dispatcher);
   s.world.updateSingleAabb(&agent);
   s.solver.reset();
 }

@@ -30,7 +30,8 @@ pybind11::array_t<T> to_array(const std::vector<T>& v) {
 
 /// Throws std::invalid_argument (ValueError) unless 0 <= gamma <= 1.
 inline void check_gamma(double gamma) {
-  if (!(gamma >= 0 && gamma <= 1)) throw std::invalid_argument(fmt::format("gamma must be a number in [0, 1], got {}", gamma));
+  if (!(gamma >= 0 && gamma <= 1))
+    throw std::invalid_argument(fmt::format("gamma must be a number in [0, 1], got {}", gamma));
 }
 
 /// Worlds: their arguments, a single world (reset, step, render, exact front) and a batch.

@@ -14,13 +14,13 @@
 #include <vector>
 
 #include "bindings.h"
-#include "world_args.h"
-#include "run_config.h"
 #include "rpb/learning/coverage_set.h"
 #include "rpb/learning/offline.h"
 #include "rpb/learning/planning.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
+#include "run_config.h"
+#include "world_args.h"
 
 namespace py = pybind11;
 
@@ -32,7 +32,8 @@ py::array_t<double> to_matrix(const std::vector<Vector>& rows, Eigen::Index leng
   py::array_t<double> out({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(length)});
   auto m = out.mutable_unchecked<2>();
   for (std::size_t r = 0; r < rows.size(); ++r)
-    for (Eigen::Index k = 0; k < length; ++k) m(static_cast<py::ssize_t>(r), k) = rows[r].size() > k ? rows[r][k] : 0.0;
+    for (Eigen::Index k = 0; k < length; ++k)
+      m(static_cast<py::ssize_t>(r), k) = rows[r].size() > k ? rows[r][k] : 0.0;
   return out;
 }
 
@@ -47,17 +48,20 @@ Vector preference(const std::vector<double>& w, int objectives) {
   if (w.size() > static_cast<std::size_t>(kMaxObjectives) || static_cast<int>(w.size()) != objectives)
     throw std::invalid_argument(fmt::format("a preference needs {} weights, got {}", objectives, w.size()));
   const Vector v = to_vector(w);
-  if (const std::string problem = preference_problem(v, objectives); !problem.empty()) throw std::invalid_argument(problem);
+  if (const std::string problem = preference_problem(v, objectives); !problem.empty())
+    throw std::invalid_argument(problem);
   return v;
 }
 
 // Per-run figures (runs x entries) and their mean and sd over runs.
-py::dict figure(const std::vector<RunResult>& runs, std::vector<double> RunResult::*field, const std::vector<Stat>& stats) {
+py::dict figure(const std::vector<RunResult>& runs, std::vector<double> RunResult::*field,
+                const std::vector<Stat>& stats) {
   const std::size_t width = runs.empty() ? 0 : (runs.front().*field).size();
   py::array_t<double> per_run({static_cast<py::ssize_t>(runs.size()), static_cast<py::ssize_t>(width)});
   auto m = per_run.mutable_unchecked<2>();
   for (std::size_t r = 0; r < runs.size(); ++r)
-    for (std::size_t k = 0; k < width; ++k) m(static_cast<py::ssize_t>(r), static_cast<py::ssize_t>(k)) = (runs[r].*field)[k];
+    for (std::size_t k = 0; k < width; ++k)
+      m(static_cast<py::ssize_t>(r), static_cast<py::ssize_t>(k)) = (runs[r].*field)[k];
   std::vector<double> mean, sd;
   for (const Stat& s : stats) mean.push_back(s.mean), sd.push_back(s.sd);
   return py::dict(py::arg("runs") = per_run, py::arg("mean") = to_array(mean), py::arg("sd") = to_array(sd));
@@ -99,8 +103,12 @@ py::dict episode_columns(const std::vector<RunResult>& runs, const RunConfig& co
   std::copy(terminated.begin(), terminated.end(), term.mutable_data());
   out["terminated"] = term;
   out["scalarized"] = to_array(scalarized);
-  for (Eigen::Index k = 0; k < m; ++k) out[py::str("w_" + spec.objectives[static_cast<std::size_t>(k)])] = to_array(weights[static_cast<std::size_t>(k)]);
-  for (Eigen::Index k = 0; k < m; ++k) out[py::str(spec.objectives[static_cast<std::size_t>(k)])] = to_array(returns[static_cast<std::size_t>(k)]);
+  for (Eigen::Index k = 0; k < m; ++k)
+    out[py::str("w_" + spec.objectives[static_cast<std::size_t>(k)])] =
+        to_array(weights[static_cast<std::size_t>(k)]);
+  for (Eigen::Index k = 0; k < m; ++k)
+    out[py::str(spec.objectives[static_cast<std::size_t>(k)])] =
+        to_array(returns[static_cast<std::size_t>(k)]);
   return out;
 }
 
@@ -135,7 +143,8 @@ py::dict summary(const std::vector<RunResult>& runs, const RunConfig& config, co
   out["bootstraps"] = stat(s.bootstraps);
   if (s.quality) {
     py::dict quality;
-    for (std::size_t k = 0; k < quality_names().size(); ++k) quality[py::str(quality_names()[k])] = stat((*s.quality)[k]);
+    for (std::size_t k = 0; k < quality_names().size(); ++k)
+      quality[py::str(quality_names()[k])] = stat((*s.quality)[k]);
     out["coverage_quality"] = quality;
   }
   return out;
@@ -143,7 +152,8 @@ py::dict summary(const std::vector<RunResult>& runs, const RunConfig& config, co
 
 py::dict run(const app::RunArgs& args) {
   const auto [config, spec] = app::checked_run_config(args);
-  const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs =
+      args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::atomic<bool> stop{false};
   bool stopped = false;
   std::vector<RunResult> runs;
@@ -182,7 +192,8 @@ struct Policy {
   Rng rng;
   int operator()(std::int64_t state) {
     if (state < 0 || state >= stone.table.states)
-      throw std::invalid_argument(fmt::format("state {} is out of range (expected 0 to {})", state, stone.table.states - 1));
+      throw std::invalid_argument(
+          fmt::format("state {} is out of range (expected 0 to {})", state, stone.table.states - 1));
     return stone_action(stone, static_cast<int>(state), rng);
   }
 };
@@ -205,8 +216,12 @@ void bind_learning(py::module_& m) {
       .def_readwrite("robustness", &RunArgs::robustness)
       .def_readwrite("window", &RunArgs::window)
       .def_readwrite("eval_episodes", &RunArgs::eval_episodes)
-      .def_property("alpha", [](const RunArgs& a) { return a.sql.alpha; }, [](RunArgs& a, double v) { a.sql.alpha = v; })
-      .def_property("epsilon", [](const RunArgs& a) { return a.sql.epsilon; }, [](RunArgs& a, double v) { a.sql.epsilon = v; })
+      .def_property(
+          "alpha", [](const RunArgs& a) { return a.sql.alpha; },
+          [](RunArgs& a, double v) { a.sql.alpha = v; })
+      .def_property(
+          "epsilon", [](const RunArgs& a) { return a.sql.epsilon; },
+          [](RunArgs& a, double v) { a.sql.epsilon = v; })
       .def_readwrite("gamma", &RunArgs::gamma)
       .def_readwrite("seed", &RunArgs::seed)
       .def_readwrite("jobs", &RunArgs::jobs)
@@ -228,45 +243,60 @@ void bind_learning(py::module_& m) {
       .def_readonly("world", &CoverageSet::world)
       .def_readonly("world_version", &CoverageSet::world_version)
       .def_readonly("algorithm", &CoverageSet::algorithm)
-      .def_property_readonly("state", [](const CoverageSet& c) { return std::string(state_encoding_name(c.state)); })
+      .def_property_readonly("state",
+                             [](const CoverageSet& c) { return std::string(state_encoding_name(c.state)); })
       .def("__len__", [](const CoverageSet& c) { return c.policies.size(); })
       .def("__eq__", [](const CoverageSet& a, const CoverageSet& b) { return a == b; })
-      .def_property_readonly("preferences", [](const CoverageSet& c) {
-        std::vector<Vector> w;
-        for (const auto& p : c.policies) w.push_back(p.w);
-        return to_matrix(w, w.empty() ? 0 : w.front().size());
-      })
-      .def_property_readonly("betas", [](const CoverageSet& c) {
-        std::vector<double> b;
-        for (const auto& p : c.policies) b.push_back(p.beta);
-        return to_array(b);
-      })
-      .def("select", [](const CoverageSet& c, const std::vector<double>& w) {
-        if (c.policies.empty()) throw std::invalid_argument("the coverage set holds no policy");
-        return c.select(preference(w, static_cast<int>(c.policies.front().w.size())));
-      }, py::arg("w"))
-      .def("policy", [](const CoverageSet& c, const std::vector<double>& w, std::uint64_t seed) {
-        if (c.policies.empty()) throw std::invalid_argument("the coverage set holds no policy");
-        const int chosen = c.select(preference(w, static_cast<int>(c.policies.front().w.size())));
-        return Policy{c.policies[static_cast<std::size_t>(chosen)], Rng(seed)};
-      }, py::arg("w"), py::arg("seed") = 0)
+      .def_property_readonly("preferences",
+                             [](const CoverageSet& c) {
+                               std::vector<Vector> w;
+                               for (const auto& p : c.policies) w.push_back(p.w);
+                               return to_matrix(w, w.empty() ? 0 : w.front().size());
+                             })
+      .def_property_readonly("betas",
+                             [](const CoverageSet& c) {
+                               std::vector<double> b;
+                               for (const auto& p : c.policies) b.push_back(p.beta);
+                               return to_array(b);
+                             })
+      .def(
+          "select",
+          [](const CoverageSet& c, const std::vector<double>& w) {
+            if (c.policies.empty()) throw std::invalid_argument("the coverage set holds no policy");
+            return c.select(preference(w, static_cast<int>(c.policies.front().w.size())));
+          },
+          py::arg("w"))
+      .def(
+          "policy",
+          [](const CoverageSet& c, const std::vector<double>& w, std::uint64_t seed) {
+            if (c.policies.empty()) throw std::invalid_argument("the coverage set holds no policy");
+            const int chosen = c.select(preference(w, static_cast<int>(c.policies.front().w.size())));
+            return Policy{c.policies[static_cast<std::size_t>(chosen)], Rng(seed)};
+          },
+          py::arg("w"), py::arg("seed") = 0)
       .def("to_bytes", [](const CoverageSet& c) { return py::bytes(encode_coverage_set(c)); })
-      .def_static("from_bytes", [](const py::bytes& b, const std::string& source) {
-        return decode_coverage_set(std::string(b), source);
-      }, py::arg("data"), py::arg("source") = "<bytes>");
+      .def_static(
+          "from_bytes",
+          [](const py::bytes& b, const std::string& source) {
+            return decode_coverage_set(std::string(b), source);
+          },
+          py::arg("data"), py::arg("source") = "<bytes>");
   m.def("read_coverage_set", &read_coverage_set, py::arg("path"));
 
-  m.def("plan", [](const app::WorldArgs& args, const std::vector<double>& w, double gamma) {
-    check_gamma(gamma);
-    const auto world = make_world(app::world_options(args));
-    const Vector v = preference(w, static_cast<int>(world->spec().objectives.size()));
-    Plan p;
-    {
-      py::gil_scoped_release release;
-      p = plan(world->layout(), v, gamma);
-    }
-    return py::make_tuple(p.scalarized, to_array(p.value));
-  }, py::arg("args"), py::arg("w"), py::arg("gamma"));
+  m.def(
+      "plan",
+      [](const app::WorldArgs& args, const std::vector<double>& w, double gamma) {
+        check_gamma(gamma);
+        const auto world = make_world(app::world_options(args));
+        const Vector v = preference(w, static_cast<int>(world->spec().objectives.size()));
+        Plan p;
+        {
+          py::gil_scoped_release release;
+          p = plan(world->layout(), v, gamma);
+        }
+        return py::make_tuple(p.scalarized, to_array(p.value));
+      },
+      py::arg("args"), py::arg("w"), py::arg("gamma"));
   m.def("default_gamma", &default_gamma, py::arg("world"));
 }
 

@@ -16,7 +16,6 @@
 #include <string>
 
 #include "bindings.h"
-#include "world_args.h"
 #include "rpb/learning/pareto.h"
 #include "rpb/learning/world_batch.h"
 #include "rpb/render/camera.h"
@@ -25,6 +24,7 @@
 #include "rpb/worlds/registry.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
+#include "world_args.h"
 
 namespace py = pybind11;
 
@@ -40,7 +40,8 @@ std::string action_problem(std::int64_t action, int action_count) {
 // One world as a Gymnasium environment sees it.
 class PyWorld {
  public:
-  explicit PyWorld(const app::WorldArgs& args) : options_(app::world_options(args)), world_(make_world(options_)) {}
+  explicit PyWorld(const app::WorldArgs& args)
+      : options_(app::world_options(args)), world_(make_world(options_)) {}
 
   const WorldSpec& spec() const { return world_->spec(); }
   const WorldOptions& options() const { return options_; }
@@ -56,7 +57,8 @@ class PyWorld {
 
   // (state, reward, terminated, truncated, info): Gymnasium's step.
   py::tuple step(std::int64_t action) {
-    if (!running_) throw std::invalid_argument("the episode has ended (or not begun): call reset() before step()");
+    if (!running_)
+      throw std::invalid_argument("the episode has ended (or not begun): call reset() before step()");
     if (const std::string problem = action_problem(action, spec().action_count); !problem.empty())
       throw std::invalid_argument(problem);
     const StepResult r = world_->step(static_cast<int>(action));
@@ -107,29 +109,34 @@ py::list ccs_values(const Layout& layout, double gamma) {
 
 template <class T>
 std::span<T> span_of(py::array_t<T, py::array::c_style>& a, std::size_t size, const char* what) {
-  if (static_cast<std::size_t>(a.size()) != size) throw std::invalid_argument(fmt::format("{} must hold {} entries", what, size));
+  if (static_cast<std::size_t>(a.size()) != size)
+    throw std::invalid_argument(fmt::format("{} must hold {} entries", what, size));
   return {a.mutable_data(), size};
 }
 
 // A batch of worlds writing into arrays the caller allocated once.
 class PyBatch {
  public:
-  PyBatch(const app::WorldArgs& args, int count, int threads) : batch_(app::world_options(args), count, threads) {}
+  PyBatch(const app::WorldArgs& args, int count, int threads)
+      : batch_(app::world_options(args), count, threads) {}
 
   const WorldBatch& batch() const { return batch_; }
   const WorldSpec& spec() const { return batch_.spec(); }
 
   void reset(std::optional<std::uint64_t> seed, py::array_t<std::int64_t, py::array::c_style> states,
-             py::array_t<double, py::array::c_style> rewards, py::array_t<bool, py::array::c_style> terminated,
-             py::array_t<bool, py::array::c_style> truncated, py::array_t<std::uint32_t, py::array::c_style> events) {
+             py::array_t<double, py::array::c_style> rewards,
+             py::array_t<bool, py::array::c_style> terminated,
+             py::array_t<bool, py::array::c_style> truncated,
+             py::array_t<std::uint32_t, py::array::c_style> events) {
     const BatchOutput out = output(states, rewards, terminated, truncated, events);
     py::gil_scoped_release release;
     batch_.reset(seed, out);
   }
 
   void step(py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> actions,
-            py::array_t<std::int64_t, py::array::c_style> states, py::array_t<double, py::array::c_style> rewards,
-            py::array_t<bool, py::array::c_style> terminated, py::array_t<bool, py::array::c_style> truncated,
+            py::array_t<std::int64_t, py::array::c_style> states,
+            py::array_t<double, py::array::c_style> rewards, py::array_t<bool, py::array::c_style> terminated,
+            py::array_t<bool, py::array::c_style> truncated,
             py::array_t<std::uint32_t, py::array::c_style> events) {
     const BatchOutput out = output(states, rewards, terminated, truncated, events);
     const std::span<const std::int64_t> a(actions.data(), static_cast<std::size_t>(actions.size()));
@@ -138,13 +145,17 @@ class PyBatch {
   }
 
  private:
-  BatchOutput output(py::array_t<std::int64_t, py::array::c_style>& states, py::array_t<double, py::array::c_style>& rewards,
-                     py::array_t<bool, py::array::c_style>& terminated, py::array_t<bool, py::array::c_style>& truncated,
+  BatchOutput output(py::array_t<std::int64_t, py::array::c_style>& states,
+                     py::array_t<double, py::array::c_style>& rewards,
+                     py::array_t<bool, py::array::c_style>& terminated,
+                     py::array_t<bool, py::array::c_style>& truncated,
                      py::array_t<std::uint32_t, py::array::c_style>& events) {
     const auto n = static_cast<std::size_t>(batch_.size());
     const auto m = batch_.spec().objectives.size();
-    return {.states = span_of(states, n, "states"), .rewards = span_of(rewards, n * m, "rewards"),
-            .terminated = span_of(terminated, n, "terminated"), .truncated = span_of(truncated, n, "truncated"),
+    return {.states = span_of(states, n, "states"),
+            .rewards = span_of(rewards, n * m, "rewards"),
+            .terminated = span_of(terminated, n, "terminated"),
+            .truncated = span_of(truncated, n, "truncated"),
             .events = span_of(events, n, "events")};
   }
   WorldBatch batch_;
@@ -185,8 +196,9 @@ void bind_worlds(py::module_& m) {
   m.def("world_names", &world_names, "The registered worlds, in the order `rpb worlds` lists them");
   m.def("world_info", [](const std::string& name) {
     const WorldDefinition& d = world_definition(name);
-    return py::dict(py::arg("name") = d.name, py::arg("version") = d.version, py::arg("objectives") = d.objectives,
-                    py::arg("title") = d.title, py::arg("default_gamma") = d.default_gamma);
+    return py::dict(py::arg("name") = d.name, py::arg("version") = d.version,
+                    py::arg("objectives") = d.objectives, py::arg("title") = d.title,
+                    py::arg("default_gamma") = d.default_gamma);
   });
   m.def("derive_seed", &derive_seed, py::arg("base"), py::arg("index"));
   py::class_<Rng>(m, "Rng", "The project's generator (rpb/worlds/rng.h), for reproducing its streams")
@@ -200,10 +212,15 @@ void bind_worlds(py::module_& m) {
       .def("step", &PyWorld::step, py::arg("action"))
       .def("render", &PyWorld::render, py::arg("width"), py::arg("height"))
       .def("close", &PyWorld::close)
-      .def("pareto_front", [](const PyWorld& w, double gamma) { return ccs_values(w.layout(), gamma); }, py::arg("gamma"))
+      .def(
+          "pareto_front", [](const PyWorld& w, double gamma) { return ccs_values(w.layout(), gamma); },
+          py::arg("gamma"))
       .def_property_readonly("events", &PyWorld::events)
-      .def_property_readonly("backend", [](const PyWorld& w) { return std::string(backend_name(w.options().backend)); })
-      .def_property_readonly("state_encoding", [](const PyWorld& w) { return std::string(state_encoding_name(w.options().state)); })
+      .def_property_readonly("backend",
+                             [](const PyWorld& w) { return std::string(backend_name(w.options().backend)); })
+      .def_property_readonly(
+          "state_encoding",
+          [](const PyWorld& w) { return std::string(state_encoding_name(w.options().state)); })
       .def_property_readonly("rows", [](const PyWorld& w) { return w.layout().rows; })
       .def_property_readonly("cols", [](const PyWorld& w) { return w.layout().cols; });
   bind_spec(world);

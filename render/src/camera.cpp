@@ -11,7 +11,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kElevation = 55.0 * kPi / 180.0;  // above the horizon
 constexpr double kFovY = 40.0 * kPi / 180.0;       // vertical field of view
 
-Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& up) {
   const Eigen::Vector3d f = (target - eye).normalized();
   const Eigen::Vector3d s = f.cross(up).normalized();
   const Eigen::Vector3d u = s.cross(f);
@@ -52,7 +53,8 @@ Camera frame_world(int rows, int cols, int width, int height) {
   const double fov = std::min(kFovY, 2 * std::atan(std::tan(kFovY / 2) * aspect));
   const double distance = 0.8 * radius / std::sin(fov / 2);  // the sphere is generous: the grid is flat
   const Eigen::Vector3d target((cols - 1) / 2.0, (rows - 1) / 2.0, 0.0);
-  const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(0, -std::cos(kElevation), std::sin(kElevation));
+  const Eigen::Vector3d eye =
+      target + distance * Eigen::Vector3d(0, -std::cos(kElevation), std::sin(kElevation));
   cam.view = look_at(eye, target, Eigen::Vector3d(0, 0, 1));
   cam.projection = perspective(kFovY, aspect, 0.1, distance * 3);
   return cam;

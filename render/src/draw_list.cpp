@@ -24,14 +24,23 @@ Colour colour_of(BodyKind kind, BodyStatus status, const std::string& world) {
 
 DrawList extract_draw_list(const Snapshot& snap) {
   const WorldLook& world = world_definition(snap.world).look;
-  DrawList list{.rows = snap.rows, .cols = snap.cols, .ground = colour(world.ground), .grid_lines = colour(world.grid_lines)};
+  DrawList list{.rows = snap.rows,
+                .cols = snap.cols,
+                .ground = colour(world.ground),
+                .grid_lines = colour(world.grid_lines)};
   for (const Body& b : snap.bodies) {
     const Look look = look_of(b, world);
     if (look.hidden) continue;
     if (const KindInfo* kind = kind_of_body(b.kind)) {
       if (kind->zone)  // a flat zone under the object (an enemy's)
-        list.items.push_back({.shape = kind->zone->shape, .kind = b.kind, .x = b.x, .y = b.y, .z = kind->zone->z,
-                              .sx = kind->zone->sx, .sy = kind->zone->sy, .sz = kind->zone->sz,
+        list.items.push_back({.shape = kind->zone->shape,
+                              .kind = b.kind,
+                              .x = b.x,
+                              .y = b.y,
+                              .z = kind->zone->z,
+                              .sx = kind->zone->sx,
+                              .sy = kind->zone->sy,
+                              .sz = kind->zone->sz,
                               .colour = colour(kind->zone->colour)});
       if (kind->has_value) list.labels.push_back({fmt::format("{}", b.value), b.x, b.y, 0.9});
     }

@@ -84,7 +84,8 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
   if (!vs.frames_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(vs.frames_dir, ec);
-    if (ec) throw VideoError(fmt::format("cannot create frames folder '{}': {}", vs.frames_dir, ec.message()));
+    if (ec)
+      throw VideoError(fmt::format("cannot create frames folder '{}': {}", vs.frames_dir, ec.message()));
   }
   int state = world.reset(job.seed);
   const Layout& layout = world.layout();
@@ -99,7 +100,9 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
       while (auto frame = queue.pop()) {
         draw_hud(frame->image, frame->hud);
         if (!vs.frames_dir.empty())
-          write_png((std::filesystem::path(vs.frames_dir) / fmt::format("frame-{:06}.png", frame->index)).string(), frame->image);
+          write_png(
+              (std::filesystem::path(vs.frames_dir) / fmt::format("frame-{:06}.png", frame->index)).string(),
+              frame->image);
         writer.write(frame->image);
       }
     } catch (...) {
@@ -123,13 +126,15 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
     for (int episode = 1; episode <= job.episodes; ++episode) {
       if (episode > 1) state = world.reset();
       Vector total = Vector::Zero(static_cast<Eigen::Index>(spec.objectives.size()));
-      double clock = 0;   // simulated seconds since the episode began
-      long due = 0;       // the next frame of the episode, due at due / fps seconds
+      double clock = 0;  // simulated seconds since the episode began
+      long due = 0;      // the next frame of the episode, due at due / fps seconds
       int step = 0;
       auto hud = [&] {
-        return Hud{.lines = {fmt::format("{} | {} | episode {}/{} | step {}", spec.name, job.algorithm, episode, job.episodes, step),
-                             fmt::format("preference ({})", vector_text(job.preference)),
-                             fmt::format("reward [{}] ({})", vector_text(total), fmt::join(spec.objectives, ", "))}};
+        return Hud{
+            .lines = {fmt::format("{} | {} | episode {}/{} | step {}", spec.name, job.algorithm, episode,
+                                  job.episodes, step),
+                      fmt::format("preference ({})", vector_text(job.preference)),
+                      fmt::format("reward [{}] ({})", vector_text(total), fmt::join(spec.objectives, ", "))}};
       };
       for (bool done = false; !done;) {
         const Snapshot before = world.snapshot();
@@ -158,7 +163,9 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
   encoder.join();
   if (encode_failure) std::rethrow_exception(encode_failure);
   writer.close();
-  return {.path = writer.path(), .codec = writer.codec(), .frames = writer.frames(),
+  return {.path = writer.path(),
+          .codec = writer.codec(),
+          .frames = writer.frames(),
           .seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
           .gl_renderer = renderer.gl_renderer()};
 }

@@ -1,13 +1,13 @@
 // OSMesa + OpenGL 3.3 implementation of rpb::render::Renderer: the only file that includes OSMesa.
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <fmt/format.h>
 
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "rpb/render/renderer.h"
 
@@ -65,7 +65,8 @@ std::vector<float> sphere_mesh(int slices = 20, int stacks = 12) {
   std::vector<float> v;
   auto point = [&](int i, int j) {
     const double theta = kPi * j / stacks, phi = 2 * kPi * i / slices;
-    const float x = static_cast<float>(std::sin(theta) * std::cos(phi)), y = static_cast<float>(std::sin(theta) * std::sin(phi)),
+    const float x = static_cast<float>(std::sin(theta) * std::cos(phi)),
+                y = static_cast<float>(std::sin(theta) * std::sin(phi)),
                 z = static_cast<float>(std::cos(theta));
     v.insert(v.end(), {0.5f * x, 0.5f * y, 0.5f * z, x, y, z});
   };
@@ -85,11 +86,13 @@ std::vector<float> cylinder_mesh(int slices = 20) {
     const float cb = static_cast<float>(std::cos(b)), sb = static_cast<float>(std::sin(b));
     // Side.
     v.insert(v.end(), {0.5f * ca, 0.5f * sa, -0.5f, ca, sa, 0, 0.5f * cb, 0.5f * sb, -0.5f, cb, sb, 0,
-                       0.5f * cb, 0.5f * sb, 0.5f, cb, sb, 0, 0.5f * ca, 0.5f * sa, -0.5f, ca, sa, 0,
-                       0.5f * cb, 0.5f * sb, 0.5f, cb, sb, 0, 0.5f * ca, 0.5f * sa, 0.5f, ca, sa, 0});
+                       0.5f * cb, 0.5f * sb, 0.5f,  cb, sb, 0, 0.5f * ca, 0.5f * sa, -0.5f, ca, sa, 0,
+                       0.5f * cb, 0.5f * sb, 0.5f,  cb, sb, 0, 0.5f * ca, 0.5f * sa, 0.5f,  ca, sa, 0});
     // Caps.
-    v.insert(v.end(), {0, 0, 0.5f, 0, 0, 1, 0.5f * ca, 0.5f * sa, 0.5f, 0, 0, 1, 0.5f * cb, 0.5f * sb, 0.5f, 0, 0, 1});
-    v.insert(v.end(), {0, 0, -0.5f, 0, 0, -1, 0.5f * cb, 0.5f * sb, -0.5f, 0, 0, -1, 0.5f * ca, 0.5f * sa, -0.5f, 0, 0, -1});
+    v.insert(v.end(),
+             {0, 0, 0.5f, 0, 0, 1, 0.5f * ca, 0.5f * sa, 0.5f, 0, 0, 1, 0.5f * cb, 0.5f * sb, 0.5f, 0, 0, 1});
+    v.insert(v.end(), {0, 0, -0.5f, 0, 0, -1, 0.5f * cb, 0.5f * sb, -0.5f, 0, 0, -1, 0.5f * ca, 0.5f * sa,
+                       -0.5f, 0, 0, -1});
   }
   return v;
 }
@@ -122,10 +125,12 @@ Mesh upload(const std::vector<float>& data) {
   glBindVertexArray(m.vao);
   glGenBuffers(1, &m.vbo);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+               GL_STATIC_DRAW);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
   glEnableVertexAttribArray(1);
   m.count = static_cast<GLsizei>(data.size() / 6);
   return m;
@@ -163,18 +168,31 @@ struct Renderer::Impl {
 
 Renderer::Renderer(int width, int height, int rows, int cols) : impl_(std::make_unique<Impl>()) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192 || width % 2 || height % 2)
-    throw RenderError(fmt::format("frame size {}x{} must be even and 16 to 8192 pixels per side", width, height));
+    throw RenderError(
+        fmt::format("frame size {}x{} must be even and 16 to 8192 pixels per side", width, height));
   Impl& s = *impl_;
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   s.context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!s.context) throw RenderError("cannot create an OSMesa OpenGL 3.3 context");
   s.rgba.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
   if (!OSMesaMakeCurrent(s.context, s.rgba.data(), GL_UNSIGNED_BYTE, width, height))
     throw RenderError("cannot make the OSMesa context current");
   // A libGL linked ahead of libOSMesa turns every gl* call into a silent no-op (docs/platform.md).
-  if (glGetString(GL_RENDERER) == nullptr) throw RenderError("OpenGL calls do not reach OSMesa (is libGL linked first?)");
-  s.image = {.width = width, .height = height, .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
+  if (glGetString(GL_RENDERER) == nullptr)
+    throw RenderError("OpenGL calls do not reach OSMesa (is libGL linked first?)");
+  s.image = {.width = width,
+             .height = height,
+             .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
 
   s.program = glCreateProgram();
   glAttachShader(s.program, compile(GL_VERTEX_SHADER, kVertexShader));
@@ -210,7 +228,8 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(s.program);
   const Eigen::Matrix4f vp = (camera.projection * camera.view).cast<float>();
-  auto draw_mesh = [&](const Mesh& mesh, const Eigen::Matrix4f& model, const Colour& c, float lit, GLenum mode) {
+  auto draw_mesh = [&](const Mesh& mesh, const Eigen::Matrix4f& model, const Colour& c, float lit,
+                       GLenum mode) {
     const Eigen::Matrix4f mvp = vp * model;
     const Eigen::Matrix3f normal = model.block<3, 3>(0, 0).inverse().transpose();
     glUniformMatrix4fv(s.u_mvp, 1, GL_FALSE, mvp.data());
@@ -224,8 +243,10 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   draw_mesh(s.lines, Eigen::Matrix4f::Identity(), list.grid_lines, 0.0f, GL_LINES);
   for (const DrawItem& item : list.items) {
     Eigen::Affine3f model = Eigen::Affine3f::Identity();
-    model.translate(Eigen::Vector3f(static_cast<float>(item.x), static_cast<float>(item.y), static_cast<float>(item.z)));
-    model.scale(Eigen::Vector3f(static_cast<float>(item.sx), static_cast<float>(item.sy), static_cast<float>(item.sz)));
+    model.translate(
+        Eigen::Vector3f(static_cast<float>(item.x), static_cast<float>(item.y), static_cast<float>(item.z)));
+    model.scale(Eigen::Vector3f(static_cast<float>(item.sx), static_cast<float>(item.sy),
+                                static_cast<float>(item.sz)));
     draw_mesh(s.shapes[static_cast<int>(item.shape)], model.matrix(), item.colour, 1.0f, GL_TRIANGLES);
   }
   glFinish();

@@ -33,7 +33,9 @@ cv::Mat to_bgr(const Image& image) {
 // A temporary name beside `path` that keeps its extension (FFmpeg picks the container by it).
 std::string temporary_for(const std::string& path) {
   const fs::path p(path);
-  return (p.parent_path() / fmt::format(".{}.partial-{}{}", p.stem().string(), ::getpid(), p.extension().string())).string();
+  return (p.parent_path() /
+          fmt::format(".{}.partial-{}{}", p.stem().string(), ::getpid(), p.extension().string()))
+      .string();
 }
 
 // Checks that `path` can be written: its folder exists, it is no folder, and a file can be
@@ -44,7 +46,8 @@ void check_writable(const std::string& path) {
   const fs::path parent = fs::path(path).parent_path();
   std::error_code ec;
   if (!parent.empty() && !fs::is_directory(parent, ec))
-    throw VideoError(fmt::format("cannot write '{}': folder '{}' does not exist", name, quote_path(parent.string())));
+    throw VideoError(
+        fmt::format("cannot write '{}': folder '{}' does not exist", name, quote_path(parent.string())));
   if (fs::is_directory(path, ec)) throw VideoError(fmt::format("cannot write '{}': it is a directory", name));
   const std::string probe = temporary_for(path);
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -75,7 +78,8 @@ void draw_hud(Image& image, const Hud& hud) {
     cv::putText(m, hud.lines[i], {8, line * static_cast<int>(i + 1)}, cv::FONT_HERSHEY_SIMPLEX, scale,
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   for (const PixelLabel& l : hud.labels)
-    cv::putText(m, l.text, {l.x, l.y}, cv::FONT_HERSHEY_SIMPLEX, scale * 0.9, cv::Scalar(20, 20, 20), 2, cv::LINE_AA);
+    cv::putText(m, l.text, {l.x, l.y}, cv::FONT_HERSHEY_SIMPLEX, scale * 0.9, cv::Scalar(20, 20, 20), 2,
+                cv::LINE_AA);
 }
 
 void write_png(const std::string& path, const Image& image) {
@@ -109,13 +113,16 @@ struct VideoWriter::Impl {
   }
 };
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps) : impl_(std::make_unique<Impl>()) {
+VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)
+    : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   check_video_path(path);
   if (!(fps > 0 && fps <= 240)) throw VideoError(fmt::format("frame rate {} must be in (0, 240]", fps));
   const std::string ext = fs::path(path).extension().string();
   s.width = width, s.height = height;
-  struct Attempt { std::string codec, path; };
+  struct Attempt {
+    std::string codec, path;
+  };
   std::vector<Attempt> attempts;
   if (ext == ".mp4") attempts.push_back({"avc1", path});
   attempts.push_back({"MJPG", fs::path(path).replace_extension(".avi").string()});
@@ -142,8 +149,10 @@ void VideoWriter::write(const Image& image) {
   Impl& s = *impl_;
   if (!s.open) throw VideoError("the video is closed");
   // OpenCV drops frames of the wrong size silently (docs/platform.md): refuse them here.
-  if (image.width != s.width || image.height != s.height || image.rgb.size() != static_cast<std::size_t>(s.width * s.height * 3))
-    throw VideoError(fmt::format("frame is {}x{}, the video {}x{}", image.width, image.height, s.width, s.height));
+  if (image.width != s.width || image.height != s.height ||
+      image.rgb.size() != static_cast<std::size_t>(s.width * s.height * 3))
+    throw VideoError(
+        fmt::format("frame is {}x{}, the video {}x{}", image.width, image.height, s.width, s.height));
   s.writer.write(to_bgr(image));
   ++s.frames;
 }

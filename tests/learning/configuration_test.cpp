@@ -19,8 +19,8 @@ TEST(InitialValues, NamesReadBackAsTheSameValues) {
     EXPECT_EQ(parse_initial_values(initial_values_name(*init)), init);
   }
   EXPECT_EQ(parse_initial_values("random"), kPaperInit);
-  for (const char* bad : {"", "random:", "random:1,0", "random:1,1", "random:0,inf", "random:nan,1", "random:0;1",
-                          "random:0,1,2", "optimism", "Zero"})
+  for (const char* bad : {"", "random:", "random:1,0", "random:1,1", "random:0,inf", "random:nan,1",
+                          "random:0;1", "random:0,1,2", "optimism", "Zero"})
     EXPECT_FALSE(parse_initial_values(bad)) << bad;
 }
 

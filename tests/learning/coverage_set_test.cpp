@@ -66,7 +66,8 @@ TEST(CoverageSetFile, TruncatedFileIsRejected) {
   const std::string bytes = encode_coverage_set(sample_set());
   for (std::size_t keep : {std::size_t{4}, std::size_t{20}, bytes.size() / 2, bytes.size() - 1})
     EXPECT_NE(error_of(bytes.substr(0, keep)).find("cs.rpbcs: "), std::string::npos) << keep;
-  EXPECT_EQ(error_of(bytes.substr(0, bytes.size() / 2)), "cs.rpbcs: checksum mismatch: the file is truncated or corrupted");
+  EXPECT_EQ(error_of(bytes.substr(0, bytes.size() / 2)),
+            "cs.rpbcs: checksum mismatch: the file is truncated or corrupted");
 }
 
 TEST(CoverageSetFile, CorruptedByteIsRejected) {
@@ -101,7 +102,8 @@ std::string forge(const std::string& header, const std::string& body) {
 
 std::string header(int states, int policies, const std::string& extra = "") {
   std::string list;
-  for (int p = 0; p < policies; ++p) list += std::string(p ? "," : "") + R"({"w":[0.5,0.5],"beta":0,"value":[],"threshold":[]})";
+  for (int p = 0; p < policies; ++p)
+    list += std::string(p ? "," : "") + R"({"w":[0.5,0.5],"beta":0,"value":[],"threshold":[]})";
   return R"({"world":"dst","world_version":1,"algorithm":"rpb","states":)" + std::to_string(states) +
          R"(,"actions":4,"objectives":2)" + extra + R"(,"policies":[)" + list + "]}";
 }
@@ -114,7 +116,8 @@ std::string empty_policy(double init = 1.0) {
 }
 
 TEST(CoverageSetFile, DeclaredSizesAreCheckedBeforeAllocating) {
-  EXPECT_EQ(error_of(forge(header(1 << 24, 1), empty_policy())), "cs.rpbcs: bad header: 'states' must be 0 to 1048576");
+  EXPECT_EQ(error_of(forge(header(1 << 24, 1), empty_policy())),
+            "cs.rpbcs: bad header: 'states' must be 0 to 1048576");
   EXPECT_EQ(error_of(forge(header(100, 1000), empty_policy())),
             "cs.rpbcs: the header declares 1000 policies; the file holds bytes for at most 1");
   std::string bodies;
@@ -126,10 +129,12 @@ TEST(CoverageSetFile, DeclaredSizesAreCheckedBeforeAllocating) {
 }
 
 TEST(CoverageSetFile, ValuesMustBeFiniteAndFieldsOfTheirKind) {
-  EXPECT_EQ(error_of(forge(header(10, 1), empty_policy(NAN))), "cs.rpbcs: a table holds a value that is not a finite number");
+  EXPECT_EQ(error_of(forge(header(10, 1), empty_policy(NAN))),
+            "cs.rpbcs: a table holds a value that is not a finite number");
   std::string h = header(10, 1);
   h.replace(h.find("\"world_version\":1"), 17, "\"world_version\":1.5");
-  EXPECT_EQ(error_of(forge(h, empty_policy())), "cs.rpbcs: bad header: 'world_version' must be a whole number");
+  EXPECT_EQ(error_of(forge(h, empty_policy())),
+            "cs.rpbcs: bad header: 'world_version' must be a whole number");
   EXPECT_EQ(error_of(forge("{\"world\":", "")), "cs.rpbcs: bad header: not valid JSON (at byte 10)");
   std::string visited = empty_policy();
   visited.replace(24, 4, std::string("\x02\0\0\0", 4));  // two visited states, none listed

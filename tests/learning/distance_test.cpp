@@ -28,7 +28,8 @@ TEST(Distance, HammingCountsObjectivesInDifferentBins) {
   EXPECT_EQ(distance(Distance::kHamming, kP1, Vector{{0.65, 0.35}}), 0.0);  // bins (6,3) and (6,3)
   EXPECT_EQ(distance(Distance::kHamming, kP1, Vector{{0.54, 0.46}}), 1.0);  // (6,3) vs (5,4)
   EXPECT_EQ(distance(Distance::kHamming, Vector{{0.5, 0.5}}, Vector{{0.55, 0.45}}), 0.5);  // (5,5) vs (5,4)
-  EXPECT_EQ(distance(Distance::kHamming, Vector{{1.0, 0.0}}, Vector{{0.95, 0.05}}), 0.0);  // 1.0 is in the last bin
+  EXPECT_EQ(distance(Distance::kHamming, Vector{{1.0, 0.0}}, Vector{{0.95, 0.05}}),
+            0.0);  // 1.0 is in the last bin
 }
 
 TEST(Distance, EveryDistanceIsZeroForEqualPreferencesSymmetricAndMaximalAtOppositeCorners) {

@@ -12,13 +12,18 @@
 namespace rpb {
 namespace {
 
-ExperimentPlan plan_of(std::vector<std::string> experiments, const char* world, Preset preset = Preset::kPaper,
-                       const char* scale = "paper") {
-  return {.experiments = std::move(experiments), .worlds = {world}, .backend = Backend::kGrid, .scale = scale,
-          .preset = preset, .seed = 3};
+ExperimentPlan plan_of(std::vector<std::string> experiments, const char* world,
+                       Preset preset = Preset::kPaper, const char* scale = "paper") {
+  return {.experiments = std::move(experiments),
+          .worlds = {world},
+          .backend = Backend::kGrid,
+          .scale = scale,
+          .preset = preset,
+          .seed = 3};
 }
 
-const Cell& find(const std::vector<Cell>& cells, const std::string& experiment, const std::string& condition) {
+const Cell& find(const std::vector<Cell>& cells, const std::string& experiment,
+                 const std::string& condition) {
   for (const Cell& c : cells)
     if (c.experiment == experiment && c.condition == condition) return c;
   throw std::logic_error("no cell " + experiment + "/" + condition);
@@ -73,7 +78,8 @@ TEST(ExperimentDesign, TunedComparisonsTakeTheBestOfTheSweeps) {
   EXPECT_EQ(rpb.rpb.distance, Distance::kCosine);
   EXPECT_EQ(rpb.sql.init.kind, InitKind::kOptimistic);
   // Without the sweeps the tuned comparisons fall back to the paper's settings, and say so.
-  const RpbChoice fallback = comparison_rpb(plan, "dst", [](const Cell&, const std::string&) { return std::nullopt; });
+  const RpbChoice fallback =
+      comparison_rpb(plan, "dst", [](const Cell&, const std::string&) { return std::nullopt; });
   EXPECT_EQ(fallback.source, "paper (sweeps not found)");
   EXPECT_EQ(fallback.rpb.phi, 0.15);
 }
@@ -87,7 +93,8 @@ TEST(ExperimentDesign, EachDistanceIsSweptOnItsOwnScale) {
   // At Euclidean 0.5 only P6->P7 crosses phi, the schedule's first significant change, at which
   // RPB hands back the policy it has just stored: never a bootstrap, so the condition is skipped
   // (so is Manhattan's 0.7071, the same decisions). Every threshold below keeps a bootstrap.
-  EXPECT_NE(find(cells, "distance", "euclidean-phi-0.5").skipped.find("hands over another policy"), std::string::npos);
+  EXPECT_NE(find(cells, "distance", "euclidean-phi-0.5").skipped.find("hands over another policy"),
+            std::string::npos);
   for (const char* kept : {"euclidean-phi-0.05", "euclidean-phi-0.25", "euclidean-phi-0.45"})
     EXPECT_TRUE(find(cells, "distance", kept).skipped.empty()) << kept;
 }
@@ -106,7 +113,8 @@ TEST(ExperimentDesign, ConditionsMarkedAsTwinsGiveExactlyTheirTwinsRuns) {
     EXPECT_EQ(seed, unit_seed(plan, twin, 0));
     const RunResult a = run_once(unit_config(c, seed), seed), b = run_once(unit_config(twin, seed), seed);
     ASSERT_EQ(a.episodes.size(), b.episodes.size());
-    for (std::size_t e = 0; e < a.episodes.size(); ++e) ASSERT_EQ(a.episodes[e].scalarized, b.episodes[e].scalarized);
+    for (std::size_t e = 0; e < a.episodes.size(); ++e)
+      ASSERT_EQ(a.episodes[e].scalarized, b.episodes[e].scalarized);
     EXPECT_EQ(a.bootstrapped, b.bootstrapped);
   }
   EXPECT_GE(twins, 9);  // at least every Hamming threshold but one (it takes only the values 0, 0.5 and 1)
@@ -120,7 +128,8 @@ TEST(ExperimentDesign, TheSweepsShareSeedsAndTheirCommonConditionsRunOnce) {
   EXPECT_EQ(find(cells, "robustness", "stability").same_as, "phi/phi-0.15");
   EXPECT_EQ(find(cells, "distance", "euclidean-phi-0.05").same_as, "phi/phi-0.05");
   EXPECT_EQ(find(cells, "robustness", "iod").same_as, "");
-  EXPECT_EQ(unit_seed(plan, find(cells, "phi", "phi-0.05"), 2), unit_seed(plan, find(cells, "distance", "cosine-phi-0.1131"), 2));
+  EXPECT_EQ(unit_seed(plan, find(cells, "phi", "phi-0.05"), 2),
+            unit_seed(plan, find(cells, "distance", "cosine-phi-0.1131"), 2));
 }
 
 TEST(ExperimentDesign, RunsArePairedAcrossConditionsButNotAcrossRuns) {
@@ -203,7 +212,8 @@ TEST_F(UnitMismatch, AUnitOfAnotherPlanNamesTheFirstDifferingSetting) {
   EXPECT_EQ(unit_mismatch(unit, bullet, cell, 1), "a run of another plan (backend grid, not bullet)");
   ExperimentPlan seven = plan;
   seven.seed = 7;
-  EXPECT_EQ(plan_mismatch(unit, seven, "stationary/dst/rpb/run-001.json"), "a run of another plan (seed 3, not 7)");
+  EXPECT_EQ(plan_mismatch(unit, seven, "stationary/dst/rpb/run-001.json"),
+            "a run of another plan (seed 3, not 7)");
   ExperimentPlan tuned = plan;
   tuned.preset = Preset::kTuned;
   EXPECT_EQ(unit_mismatch(unit, tuned, cell, 1), "a run of another plan (config paper, not tuned)");

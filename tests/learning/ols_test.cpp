@@ -3,10 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "rpb/learning/offline.h"
-
 #include <algorithm>
 
+#include "rpb/learning/offline.h"
 #include "rpb/learning/pareto.h"
 #include "rpb/learning/protocol.h"
 #include "rpb/worlds/map_file.h"
@@ -35,7 +34,8 @@ TEST(CornerWeights, TwoCrossingLinesMeetAtTheMiddle) {
 TEST(CornerWeights, ThreeVectorsGiveTheirTwoIntersections) {
   // (2,0), (0,1) and (1.5,0.5): u = w0*2 vs 1.5 w0 + 0.5 (1-w0) = w0 + 0.5 -> w0 = 0.5;
   // (1.5,0.5) vs (0,1): w0 + 0.5 = 1 - w0 -> w0 = 0.25.
-  const auto w = first_weights(corner_weights({Vector{{2.0, 0.0}}, Vector{{0.0, 1.0}}, Vector{{1.5, 0.5}}}, 2));
+  const auto w =
+      first_weights(corner_weights({Vector{{2.0, 0.0}}, Vector{{0.0, 1.0}}, Vector{{1.5, 0.5}}}, 2));
   ASSERT_EQ(w.size(), 4u);
   EXPECT_NEAR(w[1], 0.25, kTolerance);
   EXPECT_NEAR(w[2], 0.5, kTolerance);
@@ -58,7 +58,8 @@ TEST(CornerWeights, ThreeObjectivesUnitVectors) {
   const auto corners = corner_weights({Vector{{1.0, 0, 0}}, Vector{{0, 1.0, 0}}, Vector{{0, 0, 1.0}}}, 3);
   EXPECT_EQ(corners.size(), 7u);
   bool centre = false;
-  for (const Vector& c : corners) centre = centre || (c - Vector::Constant(3, 1.0 / 3)).cwiseAbs().maxCoeff() < 1e-9;
+  for (const Vector& c : corners)
+    centre = centre || (c - Vector::Constant(3, 1.0 / 3)).cwiseAbs().maxCoeff() < 1e-9;
   EXPECT_TRUE(centre);
 }
 
@@ -75,9 +76,9 @@ TEST(OptimisticValue, BoundsTheImprovementAtACornerWeight) {
 TEST(Ols, RecoversTheConvexHullOfAFiniteSetOfValueVectors) {
   // The upper hull is (0,10), (4,9), (7,7), (9,4), (10,0); (5,5), (3,8), (6,6) and (2,9.4) lie
   // below it ((2,9.4) just under the segment from (0,10) to (4,9), which passes (2,9.5)).
-  const std::vector<Vector> all{Vector{{0.0, 10.0}}, Vector{{4.0, 9.0}}, Vector{{7.0, 7.0}}, Vector{{9.0, 4.0}},
-                                Vector{{10.0, 0.0}}, Vector{{5.0, 5.0}}, Vector{{3.0, 8.0}}, Vector{{6.0, 6.0}},
-                                Vector{{2.0, 9.4}}};
+  const std::vector<Vector> all{Vector{{0.0, 10.0}}, Vector{{4.0, 9.0}},  Vector{{7.0, 7.0}},
+                                Vector{{9.0, 4.0}},  Vector{{10.0, 0.0}}, Vector{{5.0, 5.0}},
+                                Vector{{3.0, 8.0}},  Vector{{6.0, 6.0}},  Vector{{2.0, 9.4}}};
   int calls = 0;
   const auto solve = [&](const Vector& w) {
     ++calls;
@@ -108,7 +109,8 @@ TEST_P(OlsOverSql, RecoversAtLeastNineOfTheTenConvexTreasuresDiscounted) {
   int recovered = 0;
   for (const auto& t : truth) {
     bool found = false;
-    for (const auto& p : r.coverage.policies) found = found || (p.value - t.value).cwiseAbs().maxCoeff() < 1e-6;
+    for (const auto& p : r.coverage.policies)
+      found = found || (p.value - t.value).cwiseAbs().maxCoeff() < 1e-6;
     recovered += found;
   }
   EXPECT_GE(recovered, 9) << backend_name(GetParam());

@@ -16,7 +16,11 @@ TEST(ParallelFor, CallsEveryIndexOnceAndRethrowsTheFirstFailure) {
   std::vector<std::atomic<int>> calls(100);
   parallel_for(100, 3, [&](int i) { calls[static_cast<std::size_t>(i)].fetch_add(1); });
   for (const auto& c : calls) EXPECT_EQ(c.load(), 1);
-  EXPECT_THROW(parallel_for(10, 2, [](int i) { if (i == 4) throw std::runtime_error("task 4"); }), std::runtime_error);
+  EXPECT_THROW(parallel_for(10, 2,
+                            [](int i) {
+                              if (i == 4) throw std::runtime_error("task 4");
+                            }),
+               std::runtime_error);
   EXPECT_THROW(parallel_for(1, 0, [](int) {}), std::invalid_argument);
 }
 
@@ -29,7 +33,8 @@ TEST(WorkerPool, CallsEveryIndexOnceInEveryBatchForAnyBlockAndThreadCount) {
       for (int batch = 0; batch < 50; ++batch)
         pool.run(257, block, [&](int begin, int end) {
           EXPECT_LE(end - begin, block);
-          for (int i = begin; i < end; ++i) ++calls[static_cast<std::size_t>(i)];  // each index owned by one block
+          for (int i = begin; i < end; ++i)
+            ++calls[static_cast<std::size_t>(i)];  // each index owned by one block
         });
       for (const int c : calls) ASSERT_EQ(c, 50) << "threads " << threads << " block " << block;
     }
@@ -62,7 +67,10 @@ TEST(WorkerPool, RethrowsTheFirstFailureAndStaysUsable) {
     EXPECT_EQ(later, 0);
   }
   WorkerPool pool(2);
-  EXPECT_THROW(pool.run(100, 1, [&](int begin, int) { if (begin == 3) throw std::runtime_error("block 3"); }),
+  EXPECT_THROW(pool.run(100, 1,
+                        [&](int begin, int) {
+                          if (begin == 3) throw std::runtime_error("block 3");
+                        }),
                std::runtime_error);
   int sum = 0;
   pool.run(10, 10, [&](int begin, int end) { sum += end - begin; });

@@ -14,7 +14,8 @@ TEST(ExactCcs, WeightRangesAreRightWhateverTheTreasureValues) {
   // Treasure 1 one step away, treasure k two steps away: (-1, 1) and (-2, k), optimal on either
   // side of w_time = (k - 1) / k.
   for (double k : {10.0, 1e4, 1e8}) {  // 1e8: the largest value a map may hold
-    const Layout l = parse_map("world dst\nmap\nST\n.T\nend\nat 0 1 value=1\nat 1 1 value=" + std::to_string(k) + "\n", "m");
+    const Layout l = parse_map(
+        "world dst\nmap\nST\n.T\nend\nat 0 1 value=1\nat 1 1 value=" + std::to_string(k) + "\n", "m");
     const auto ccs = exact_ccs(l, 1.0);
     ASSERT_EQ(ccs.size(), 2u) << k;
     const double crossing = (k - 1) / k;
@@ -41,7 +42,8 @@ TEST(Hypervolume, StaircaseOfThreePoints) {
 TEST(Hypervolume, ThreeObjectives) {
   EXPECT_DOUBLE_EQ(hypervolume({Vector{{1.0, 1.0, 1.0}}}, Vector{{0.0, 0.0, 0.0}}), 1.0);
   // Boxes of volume 2 and 2 sharing the unit cube: 3.
-  EXPECT_DOUBLE_EQ(hypervolume({Vector{{2.0, 1.0, 1.0}}, Vector{{1.0, 2.0, 1.0}}}, Vector{{0.0, 0.0, 0.0}}), 3.0);
+  EXPECT_DOUBLE_EQ(hypervolume({Vector{{2.0, 1.0, 1.0}}, Vector{{1.0, 2.0, 1.0}}}, Vector{{0.0, 0.0, 0.0}}),
+                   3.0);
 }
 
 TEST(Utility, ExpectedUtilityAndMaximumUtilityLoss) {

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "rpb/learning/pareto.h"
-#include "rpb/worlds/planning_model.h"
 #include "rpb/worlds/map_file.h"
+#include "rpb/worlds/planning_model.h"
 
 namespace rpb {
 namespace {
@@ -41,7 +41,8 @@ TEST(ExactCcs, ThreeObjectiveResourceGatheringAgainstAHandComputation) {
   // With g = 0.99 the shorter routes to one resource pay off for lopsided weights: three points.
   const double g = 0.99;
   const std::vector<Vector> expected = {Vector{{0.0, std::pow(g, 17), std::pow(g, 17)}},
-                                        Vector{{0.0, std::pow(g, 11), 0.0}}, Vector{{0.0, 0.0, std::pow(g, 9)}}};
+                                        Vector{{0.0, std::pow(g, 11), 0.0}},
+                                        Vector{{0.0, 0.0, std::pow(g, 9)}}};
   const auto ccs = exact_ccs(rg3, g);
   ASSERT_EQ(ccs.size(), 3u);
   for (const Vector& e : expected) {
@@ -136,8 +137,10 @@ TEST(Planning, LayoutsBeyondTheBudgetAreRefusedBeforePlanning) {
   EXPECT_EQ(planning_problem(canonical_layout("sar")), "");
   EXPECT_EQ(planning_problem(open_sar(3)), "");
   const std::string problem = planning_problem(open_sar(4));
-  EXPECT_EQ(problem, "planning over this 64x64 sar layout would take about 2.65e+08 outcome evaluations per preference, "
-                     "beyond the budget of 2e+08");
+  EXPECT_EQ(
+      problem,
+      "planning over this 64x64 sar layout would take about 2.65e+08 outcome evaluations per preference, "
+      "beyond the budget of 2e+08");
   try {
     plan(open_sar(4), Vector{{0.5, 0.5}}, 1.0);
     FAIL() << "no error";

@@ -41,7 +41,8 @@ TEST(Preferences, BadWeightsAreNamed) {
 }
 
 std::string file_error(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
+  const std::string path =
+      ::testing::TempDir() + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   std::ofstream(path) << text;
   try {
     read_preferences(path, 2);
@@ -65,7 +66,9 @@ TEST(Preferences, FileIsReadLineByLineWithErrorsNamingTheLine) {
 
 TEST(Preferences, AnEmptyWeightBetweenCommasIsAnError) {
   for (const char* line : {"0.5,,0.5\n", "0.5,0.5,\n", ",0.5,0.5\n", "0.5, ,0.5\n"})
-    EXPECT_EQ(file_error(line), ":1: preference has an empty weight (two separators in a row, or one at an end)") << line;
+    EXPECT_EQ(file_error(line),
+              ":1: preference has an empty weight (two separators in a row, or one at an end)")
+        << line;
   EXPECT_THROW(parse_preference("0.5,,0.5", 2, "--pref"), PreferenceError);
 }
 

@@ -72,7 +72,8 @@ TEST(Protocol, GreedyScoresOfDeepSeaTreasureMatchThePublishedFront) {
   // w_time 0.9 SQ-L keeping its policy starts from that policy: 0.9 * -19 + 0.1 * 124 = -4.7 under
   // the new preference. (RPB would be refused here: at a schedule's first significant change it
   // hands back the policy it has just stored.)
-  RunConfig c{.world = {.name = "dst", .backend = Backend::kGrid}, .algorithm = Algorithm::kSqlKeep,
+  RunConfig c{.world = {.name = "dst", .backend = Backend::kGrid},
+              .algorithm = Algorithm::kSqlKeep,
               .preferences = {Vector{{0.2, 0.8}}, Vector{{0.9, 0.1}}},
               .episodes_per_preference = 800,
               .eval_episodes = 3};
@@ -91,15 +92,18 @@ TEST(Protocol, RpbBootstrapsExactlyAtTheChangesBeyondPhi) {
   // At the first, P1->P2, the policy just stored (for 0.66) is the only one and is handed back:
   // no bootstrap. At the other four the nearest stored policy is another (0.66's for 0.54 and
   // 0.88, 0.28's for 0.44, 0.66's for 0.65), whichever way the robustness comparisons go.
-  RunConfig c{.world = {.name = "sar", .backend = Backend::kGrid}, .preferences = paper_preferences(),
-              .episodes_per_preference = 10, .eval_episodes = 0};
+  RunConfig c{.world = {.name = "sar", .backend = Backend::kGrid},
+              .preferences = paper_preferences(),
+              .episodes_per_preference = 10,
+              .eval_episodes = 0};
   c.rpb.phi = 0.25;
   EXPECT_EQ(run_once(c, 5).bootstrapped, (std::vector<int>{0, 0, 1, 0, 1, 1, 1, 0}));
   EXPECT_EQ(bootstrapping_changes(Algorithm::kRpb, learner_config(c), c.preferences), 4);
   // At phi 0.5 only P6->P7 (0.62) crosses: the first significant change, so RPB never bootstraps.
   c.rpb.phi = 0.5;
   EXPECT_EQ(bootstrapping_changes(Algorithm::kRpb, learner_config(c), c.preferences), 0);
-  EXPECT_NE(run_config_problem(c, make_world(c.world)->spec()).find("hands back the policy just stored"), std::string::npos);
+  EXPECT_NE(run_config_problem(c, make_world(c.world)->spec()).find("hands back the policy just stored"),
+            std::string::npos);
   // At 0.45 P1->P2 (0.47) stores 0.66's policy; at P6->P7 its region holds 0.44 (distance 0.31):
   // if the current policy does not replace it, 0.66's policy is handed over to 0.88.
   c.rpb.phi = 0.45;
@@ -113,8 +117,10 @@ TEST(Protocol, AnRpbThatNeverBootstrapsIsRefused) {
   RunConfig c{.world = {.name = "sar", .backend = Backend::kGrid}, .preferences = paper_preferences()};
   c.rpb = {.distance = Distance::kCosine, .phi = 0.35};
   const std::string problem = run_config_problem(c, make_world(c.world)->spec());
-  EXPECT_EQ(problem.rfind("RPB would never bootstrap: no change of the schedule has a cosine distance above phi 0.35 "
-                          "(the largest is 0.2", 0),
+  EXPECT_EQ(problem.rfind(
+                "RPB would never bootstrap: no change of the schedule has a cosine distance above phi 0.35 "
+                "(the largest is 0.2",
+                0),
             0u)
       << problem;
   EXPECT_THROW(run_set(c, 1, 0, 1), std::invalid_argument);
@@ -195,7 +201,8 @@ TEST(Protocol, RunsThatPlanAreRefusedOnLayoutsBeyondThePlanningBudget) {
   RunConfig config = short_config("sar", Backend::kGrid);
   config.world.layout = parse_map(map + "end\n", "big.map");
   const WorldSpec spec = make_world(config.world)->spec();
-  EXPECT_NE(run_config_problem(config, spec).find("beyond the budget of 2e+08 (the coverage-set quality plans over it)"),
+  EXPECT_NE(run_config_problem(config, spec)
+                .find("beyond the budget of 2e+08 (the coverage-set quality plans over it)"),
             std::string::npos);
   config.quality = false;
   EXPECT_EQ(run_config_problem(config, spec), "");
@@ -222,20 +229,21 @@ TEST_P(PinnedRun, ShortFixedSeedRunMatchesItsPinnedHash) {
   EXPECT_EQ(h, GetParam().hash) << std::hex << "actual 0x" << h;
 }
 
-INSTANTIATE_TEST_SUITE_P(Worlds, PinnedRun,
-                         ::testing::Values(Pinned{"sar", Backend::kGrid, Algorithm::kRpb, 0x168bd2e95efe8c44},
-                                           Pinned{"sar", Backend::kBullet, Algorithm::kRpb, 0x2dd5f4825803a08d},
-                                           Pinned{"dst", Backend::kGrid, Algorithm::kRpb, 0x8bf76e1f3bcec51b},
-                                           Pinned{"dst-convex", Backend::kBullet, Algorithm::kSql, 0xfcc44536cc59a7ca},
-                                           Pinned{"rg", Backend::kGrid, Algorithm::kSqlKeep, 0xb2bee6dea8e8be27},
-                                           Pinned{"rg", Backend::kBullet, Algorithm::kRpb, 0x6aee0f26203f6fa6}),
-                         [](const auto& info) {
-                           std::string name = std::string(info.param.world) + "_" +
-                                              std::string(backend_name(info.param.backend)) + "_" +
-                                              std::string(algorithm_name(info.param.algorithm));
-                           for (auto& c : name) if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Worlds, PinnedRun,
+    ::testing::Values(Pinned{"sar", Backend::kGrid, Algorithm::kRpb, 0x168bd2e95efe8c44},
+                      Pinned{"sar", Backend::kBullet, Algorithm::kRpb, 0x2dd5f4825803a08d},
+                      Pinned{"dst", Backend::kGrid, Algorithm::kRpb, 0x8bf76e1f3bcec51b},
+                      Pinned{"dst-convex", Backend::kBullet, Algorithm::kSql, 0xfcc44536cc59a7ca},
+                      Pinned{"rg", Backend::kGrid, Algorithm::kSqlKeep, 0xb2bee6dea8e8be27},
+                      Pinned{"rg", Backend::kBullet, Algorithm::kRpb, 0x6aee0f26203f6fa6}),
+    [](const auto& info) {
+      std::string name = std::string(info.param.world) + "_" + std::string(backend_name(info.param.backend)) +
+                         "_" + std::string(algorithm_name(info.param.algorithm));
+      for (auto& c : name)
+        if (c == '-') c = '_';
+      return name;
+    });
 
 }  // namespace
 }  // namespace rpb

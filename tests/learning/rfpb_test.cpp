@@ -80,7 +80,8 @@ TEST(Rfpb, BlendsStoredValueVectorsAndRescalarisesThemForTheNewPreference) {
     recent.push_back(learner->episode(*world, start, rng).scalarized);
     start = world->reset();
   }
-  EXPECT_FALSE(learner->begin_preference(Vector{{1.0, 0.0}}, recent));  // nothing stored near 1 yet: keep learning
+  EXPECT_FALSE(
+      learner->begin_preference(Vector{{1.0, 0.0}}, recent));  // nothing stored near 1 yet: keep learning
   recent.clear();
   for (int e = 0; e < 30; ++e) {
     recent.push_back(learner->episode(*world, start, rng).scalarized);

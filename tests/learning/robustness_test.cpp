@@ -46,8 +46,10 @@ TEST(Robustness, HigherMeanIsMoreRobustAtEqualSpread) {
 TEST(Robustness, EntropyOfTheReturnHistogram) {
   // 50 bins over [-20, 0]: width 0.4. All equal: H = 0. Two bins, half each: H = ln 2.
   EXPECT_NEAR(robustness(Robustness::kEntropy, std::vector<double>{-5, -5, -5}, kSar), 0.0, kTolerance);
-  EXPECT_NEAR(robustness(Robustness::kEntropy, std::vector<double>{-5, -5, -15, -15}, kSar), -std::log(2.0), kTolerance);
-  EXPECT_NEAR(robustness(Robustness::kEntropy, std::vector<double>{-1, -5, -9, -13}, kSar), -std::log(4.0), kTolerance);
+  EXPECT_NEAR(robustness(Robustness::kEntropy, std::vector<double>{-5, -5, -15, -15}, kSar), -std::log(2.0),
+              kTolerance);
+  EXPECT_NEAR(robustness(Robustness::kEntropy, std::vector<double>{-1, -5, -9, -13}, kSar), -std::log(4.0),
+              kTolerance);
 }
 
 TEST(Robustness, RegretIsTheNegatedGapToTheOptimum) {
@@ -58,7 +60,8 @@ TEST(Robustness, RegretIsTheNegatedGapToTheOptimum) {
 }
 
 TEST(Robustness, NamesRoundTrip) {
-  for (Robustness r : {Robustness::kStability, Robustness::kIod, Robustness::kCv, Robustness::kEntropy, Robustness::kRegret})
+  for (Robustness r :
+       {Robustness::kStability, Robustness::kIod, Robustness::kCv, Robustness::kEntropy, Robustness::kRegret})
     EXPECT_EQ(parse_robustness(robustness_name(r)), r);
   EXPECT_EQ(parse_robustness("sharpe"), std::nullopt);
 }

@@ -115,7 +115,8 @@ TEST(RpbLearner, BootstrappingLowersTheLossOnReturningPreferencesComparedWithRei
     double sum = 0;
     int n = 0;
     for (const RunResult& r : run_set(config, 5, 2024, 2))
-      for (std::size_t k = 2; k < r.loss.size(); ++k) sum += r.loss[k], ++n;  // changes back to a known region
+      for (std::size_t k = 2; k < r.loss.size(); ++k)
+        sum += r.loss[k], ++n;  // changes back to a known region
     return sum / n;
   };
   const double rpb = later_loss(Algorithm::kRpb);

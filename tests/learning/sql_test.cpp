@@ -18,7 +18,8 @@ constexpr std::array<double, 10> kConvex = {0.7, 8.2, 11.5, 14.0, 15.1, 16.1, 19
 int optimal_treasure(double w_time, const std::array<double, 10>& values) {
   int best = 0;
   for (int k = 1; k < 10; ++k)
-    if (-w_time * kSteps[k] + (1 - w_time) * values[k] > -w_time * kSteps[best] + (1 - w_time) * values[best]) best = k;
+    if (-w_time * kSteps[k] + (1 - w_time) * values[k] > -w_time * kSteps[best] + (1 - w_time) * values[best])
+      best = k;
   return best;
 }
 
@@ -62,9 +63,15 @@ TEST(ScalarizedQLearning, UpdatesFollowTheBellmanRuleOnAHandComputedEpisode) {
   // into the wall: rho = -0.5 and the target is -0.5 + max Q(start) = Q(west) - 0.5, so each bump
   // lowers Q(west) by 0.3 * 0.5 = 0.15. After 14 bumps Q(west) = 0.9 < 1 and the agent moves
   // east onto the treasure: terminal, rho = 0.5 * -1 + 0.5 * 5 = 2, Q(east) = 1 + 0.3 (2 - 1).
-  auto world = make_world({.name = "dst", .backend = Backend::kGrid,
-                           .layout = Layout{.world = "dst", .rows = 2, .cols = 2, .solid = {0, 0, 0, 0}, .start = 0,
-                                            .items = {Item{.kind = ItemKind::kTreasure, .cell = 1, .value = 5}}}});
+  auto world =
+      make_world({.name = "dst",
+                  .backend = Backend::kGrid,
+                  .layout = Layout{.world = "dst",
+                                   .rows = 2,
+                                   .cols = 2,
+                                   .solid = {0, 0, 0, 0},
+                                   .start = 0,
+                                   .items = {Item{.kind = ItemKind::kTreasure, .cell = 1, .value = 5}}}});
   const Vector w{{0.5, 0.5}};
   QTable table = initial_table(world->spec(), w);
   EXPECT_EQ(table.at(0, kWest), 2.0);  // optimistic: w . (-1, 5)
@@ -87,8 +94,8 @@ TEST(ScalarizedQLearning, UpdatesFollowTheBellmanRuleOnAHandComputedEpisode) {
 }
 
 TEST(QTable, GreedyBreaksTiesUniformly) {
-  const WorldSpec spec{.objectives = {"a", "b"}, .state_count = 1, .action_count = 4,
-                       .return_max = Vector{{1.0, 1.0}}};
+  const WorldSpec spec{
+      .objectives = {"a", "b"}, .state_count = 1, .action_count = 4, .return_max = Vector{{1.0, 1.0}}};
   QTable t = initial_table(spec, Vector{{0.5, 0.5}});
   t.at(0, 1) = -1;  // actions 0, 2 and 3 tie
   Rng rng(3);

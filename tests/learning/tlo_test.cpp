@@ -12,7 +12,8 @@ namespace rpb {
 namespace {
 
 QTable one_state(const std::vector<std::pair<double, double>>& q) {
-  const WorldSpec spec{.objectives = {"a", "b"}, .state_count = 1, .action_count = 4, .return_max = Vector{{0.0, 0.0}}};
+  const WorldSpec spec{
+      .objectives = {"a", "b"}, .state_count = 1, .action_count = 4, .return_max = Vector{{0.0, 0.0}}};
   QTable t = initial_table(spec, Vector{{0.5, 0.5}});
   for (int a = 0; a < 4; ++a) {
     t.vec(0, a)[0] = q[static_cast<std::size_t>(a)].first;
@@ -45,7 +46,9 @@ TEST(TloChoice, TiesAreBrokenOnRawValuesThenAtRandom) {
 }
 
 // Two treasures: value 1 one step south, value 10 three steps east.
-Layout two_treasures() { return parse_map("world dst\nmap\nS..T\nT###\nend\nat 0 3 value=10\nat 1 0 value=1\n", "two"); }
+Layout two_treasures() {
+  return parse_map("world dst\nmap\nS..T\nT###\nend\nat 0 3 value=10\nat 1 0 value=1\n", "two");
+}
 
 Episode trained(double threshold) {
   auto world = make_world({.name = "dst", .backend = Backend::kGrid, .layout = two_treasures()});
@@ -53,7 +56,8 @@ Episode trained(double threshold) {
   Rng rng(5);
   world->reset(1);
   const SqlConfig config{.gamma = 1.0};
-  for (int e = 0; e < 500; ++e) tlo_learn_episode(*world, world->reset(), table, Vector{{threshold}}, config, rng);
+  for (int e = 0; e < 500; ++e)
+    tlo_learn_episode(*world, world->reset(), table, Vector{{threshold}}, config, rng);
   return tlo_greedy_episode(*world, world->reset(), table, Vector{{threshold}}, rng);
 }
 

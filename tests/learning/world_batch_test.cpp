@@ -19,11 +19,17 @@ namespace {
 // Arrays for a batch's results.
 struct Buffers {
   Buffers(int n, int m)
-      : states(static_cast<std::size_t>(n)), rewards(static_cast<std::size_t>(n * m)),
-        terminated(new bool[static_cast<std::size_t>(n)]), truncated(new bool[static_cast<std::size_t>(n)]),
-        events(static_cast<std::size_t>(n)), n(static_cast<std::size_t>(n)) {}
+      : states(static_cast<std::size_t>(n)),
+        rewards(static_cast<std::size_t>(n * m)),
+        terminated(new bool[static_cast<std::size_t>(n)]),
+        truncated(new bool[static_cast<std::size_t>(n)]),
+        events(static_cast<std::size_t>(n)),
+        n(static_cast<std::size_t>(n)) {}
   BatchOutput out() {
-    return {.states = states, .rewards = rewards, .terminated = {terminated.get(), n}, .truncated = {truncated.get(), n},
+    return {.states = states,
+            .rewards = rewards,
+            .terminated = {terminated.get(), n},
+            .truncated = {truncated.get(), n},
             .events = events};
   }
   std::vector<std::int64_t> states;
@@ -44,7 +50,8 @@ void expect_batch_equals_single_worlds(const WorldOptions& options, int count, i
   batch.reset(seed, b.out());
   for (int i = 0; i < count; ++i) {
     singles.push_back(make_world(options));
-    ASSERT_EQ(b.states[static_cast<std::size_t>(i)], singles.back()->reset(seed + static_cast<std::uint64_t>(i)));
+    ASSERT_EQ(b.states[static_cast<std::size_t>(i)],
+              singles.back()->reset(seed + static_cast<std::uint64_t>(i)));
   }
   Rng rng(3);
   std::vector<std::int64_t> actions(static_cast<std::size_t>(count));
@@ -57,7 +64,8 @@ void expect_batch_equals_single_worlds(const WorldOptions& options, int count, i
       World& w = *singles[k];
       if (ended[k]) {
         ASSERT_EQ(b.states[k], w.reset()) << "world " << i << " step " << t;
-        for (int j = 0; j < m; ++j) ASSERT_EQ(b.rewards[k * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)], 0.0);
+        for (int j = 0; j < m; ++j)
+          ASSERT_EQ(b.rewards[k * static_cast<std::size_t>(m) + static_cast<std::size_t>(j)], 0.0);
         ASSERT_FALSE(b.terminated[k] || b.truncated[k]);
         ended[k] = false;
         continue;
@@ -80,9 +88,9 @@ TEST(WorldBatch, EachWorldStepsAsASingleWorldSeededWithSeedPlusItsIndex) {
   for (const std::string& name : world_names())
     for (const int threads : {1, 2, 3}) {
       SCOPED_TRACE(name + " threads " + std::to_string(threads));
-      expect_batch_equals_single_worlds({.name = name, .backend = Backend::kGrid,
-                                         .relocation = {.every_episodes = 3, .fraction = 0.5}},
-                                        37, threads, 600);
+      expect_batch_equals_single_worlds(
+          {.name = name, .backend = Backend::kGrid, .relocation = {.every_episodes = 3, .fraction = 0.5}}, 37,
+          threads, 600);
     }
 }
 

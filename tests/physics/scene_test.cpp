@@ -6,8 +6,8 @@
 namespace rpb::physics {
 namespace {
 
-constexpr double kFloatTolerance = 1e-5;   // metres: Bullet runs in single precision
-constexpr double kContactTolerance = 0.03; // metres: solver slop at a resting contact
+constexpr double kFloatTolerance = 1e-5;    // metres: Bullet runs in single precision
+constexpr double kContactTolerance = 0.03;  // metres: solver slop at a resting contact
 
 TEST(Scene, FreeAgentMovesAtConstantVelocity) {
   Scene scene;

@@ -43,7 +43,8 @@ TEST(DrawList, SearchAndRescueHasEveryObjectOfItsMap) {
 }
 
 TEST(DrawList, RelocatedObjectsAreDrawnWhereTheyMoved) {
-  auto world = make_world({.name = "sar", .backend = Backend::kGrid, .relocation = {.every_episodes = 1, .fraction = 0.5}});
+  auto world = make_world(
+      {.name = "sar", .backend = Backend::kGrid, .relocation = {.every_episodes = 1, .fraction = 0.5}});
   world->reset(2);
   world->reset();  // relocation happens here
   const Layout& layout = world->layout();

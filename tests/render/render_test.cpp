@@ -1,11 +1,11 @@
 // The GL backend and the writer, through OSMesa and OpenCV: pixel colours where known objects
 // must appear, videos read back, the HUD, and reproducible frames. Labelled `osmesa` in ctest.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <unistd.h>
 
 #include "rpb/render/camera.h"
 #include "rpb/render/draw_list.h"
@@ -72,7 +72,8 @@ TEST(Renderer, RejectsImpossibleFrameSizes) {
 }
 
 Image solid(int w, int h, std::uint8_t v) {
-  return Image{.width = w, .height = h, .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(w * h * 3), v)};
+  return Image{
+      .width = w, .height = h, .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(w * h * 3), v)};
 }
 
 TEST(Hud, TextIsDrawnInTheTopBand) {
@@ -124,8 +125,11 @@ TEST(VideoWriter, WrongFramesAndUnwritablePathsAreErrorsThatLeaveNothing) {
 VideoResult film_dst(const std::string& name, const std::string& frames) {
   auto world = make_world({.name = "dst", .backend = Backend::kBullet});
   // Straight down the first column: one step to the treasure of value 1.
-  const EpisodeJob job{.policy = [](int, Rng&) { return static_cast<int>(kSouth); }, .algorithm = "scripted",
-                       .preference = Vector{{0.5, 0.5}}, .episodes = 2, .seed = 3};
+  const EpisodeJob job{.policy = [](int, Rng&) { return static_cast<int>(kSouth); },
+                       .algorithm = "scripted",
+                       .preference = Vector{{0.5, 0.5}},
+                       .episodes = 2,
+                       .seed = 3};
   return film(*world, job, {.width = 320, .height = 240, .fps = 20, .out = temp(name), .frames_dir = frames});
 }
 
@@ -153,7 +157,8 @@ TEST(Film, SameSeedGivesTheSameFrames) {
   for (const char* f : {"frame-000000.png", "frame-000003.png", "frame-000017.png"})
     EXPECT_EQ(bytes((fs::path(a) / f).string()), bytes((fs::path(b) / f).string())) << f;
   // The agent moves between frames: the first frames of an action differ.
-  EXPECT_NE(bytes((fs::path(a) / "frame-000000.png").string()), bytes((fs::path(a) / "frame-000003.png").string()));
+  EXPECT_NE(bytes((fs::path(a) / "frame-000000.png").string()),
+            bytes((fs::path(a) / "frame-000003.png").string()));
 }
 
 }  // namespace

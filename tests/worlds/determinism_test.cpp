@@ -41,7 +41,8 @@ std::uint64_t trajectory_hash(World& world, int steps, std::uint64_t seed) {
 }
 
 std::unique_ptr<World> nonstationary(const char* name, Backend backend) {
-  return make_world({.name = name, .backend = backend, .relocation = {.every_episodes = 10, .fraction = 0.25}});
+  return make_world(
+      {.name = name, .backend = backend, .relocation = {.every_episodes = 10, .fraction = 0.25}});
 }
 
 class Determinism : public ::testing::TestWithParam<Case> {};
@@ -77,7 +78,8 @@ INSTANTIATE_TEST_SUITE_P(Worlds, Determinism,
                          [](const auto& info) {
                            std::string name = std::string(info.param.world) + "_" +
                                               std::string(backend_name(info.param.backend));
-                           for (auto& c : name) if (c == '-') c = '_';
+                           for (auto& c : name)
+                             if (c == '-') c = '_';
                            return name;
                          });
 

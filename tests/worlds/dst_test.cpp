@@ -1,7 +1,8 @@
 // Deep Sea Treasure against the published Pareto front (Vamplew et al. 2011).
+#include "rpb/worlds/dst.h"
+
 #include <gtest/gtest.h>
 
-#include "rpb/worlds/dst.h"
 #include "world_testing.h"
 
 namespace rpb {
@@ -13,7 +14,8 @@ class DeepSeaTreasure : public ::testing::TestWithParam<Backend> {};
 std::vector<int> shortest_path(const Layout& l, int col) {
   std::vector<int> actions(static_cast<std::size_t>(col), kEast);
   for (const Item& t : l.items)
-    if (l.col_of(t.cell) == col) actions.insert(actions.end(), static_cast<std::size_t>(l.row_of(t.cell)), kSouth);
+    if (l.col_of(t.cell) == col)
+      actions.insert(actions.end(), static_cast<std::size_t>(l.row_of(t.cell)), kSouth);
   return actions;
 }
 

@@ -40,12 +40,12 @@ TEST(Events, SearchAndRescueReportsFireRescuesAndDeaths) {
   auto world = testing::make("sar", Backend::kGrid);
   world->reset(3);
   const Layout& l = world->layout();
-  world->teleport(l.cell(4, 1));                       // east of the fire at (4,0)
+  world->teleport(l.cell(4, 1));  // east of the fire at (4,0)
   EXPECT_NE(world->step(kWest).events & kEventFire, 0u);
-  world->teleport(l.cell(0, 1));                       // east of the victim at (0,0)
+  world->teleport(l.cell(0, 1));  // east of the victim at (0,0)
   EXPECT_NE(world->step(kWest).events & kEventRescue, 0u);
   std::uint32_t seen = 0;
-  for (int i = 0; i < 200; ++i) {                      // stand still until the others die
+  for (int i = 0; i < 200; ++i) {  // stand still until the others die
     const StepResult r = world->step(kNorth);
     seen |= r.events;
     if (r.terminated || r.truncated) break;

@@ -13,7 +13,7 @@ TEST(Excerpt, EscapesControlBytesBackslashesAndBrokenUtf8) {
   EXPECT_EQ(excerpt("plain text"), "plain text");
   EXPECT_EQ(excerpt("a\nb\tc\rd\x01\x7f"), "a\\nb\\tc\\rd\\x01\\x7f");
   EXPECT_EQ(excerpt("back\\slash"), "back\\\\slash");
-  EXPECT_EQ(excerpt("caf\xc3\xa9"), "caf\xc3\xa9");           // valid UTF-8 is kept
+  EXPECT_EQ(excerpt("caf\xc3\xa9"), "caf\xc3\xa9");                            // valid UTF-8 is kept
   EXPECT_EQ(excerpt("bad \xc3 \xff \xc2\x85"), "bad \\xc3 \\xff \\xc2\\x85");  // C1 control U+0085 too
   EXPECT_EQ(excerpt(std::string_view("nul\0byte", 8)), "nul\\x00byte");
 }
@@ -43,7 +43,8 @@ TEST(ReadInputFile, ReadsAWholeFileWithinTheLimit) {
 
 TEST(ReadInputFile, RefusesDirectoriesAndMissingFilesAndBoundsEndlessDevices) {
   EXPECT_EQ(read_error("/", 100), "/: is a directory, not a test file");
-  EXPECT_EQ(read_error("/nonexistent/x", 100), "/nonexistent/x: cannot read test file: No such file or directory");
+  EXPECT_EQ(read_error("/nonexistent/x", 100),
+            "/nonexistent/x: cannot read test file: No such file or directory");
   EXPECT_EQ(read_error("/dev/zero", 1 << 16), "/dev/zero: the test file is larger than the 65536-byte limit");
   EXPECT_EQ(read_error("/nonexistent/\n\x1b[2J", 100),
             "/nonexistent/\\n\\x1b[2J: cannot read test file: No such file or directory");

@@ -7,7 +7,9 @@ namespace rpb {
 namespace {
 
 Layout grid(int rows, int cols) {
-  return Layout{.world = "sar", .rows = rows, .cols = cols,
+  return Layout{.world = "sar",
+                .rows = rows,
+                .cols = cols,
                 .solid = std::vector<std::uint8_t>(static_cast<std::size_t>(rows * cols), 0)};
 }
 

@@ -89,25 +89,29 @@ TEST(MapFile, BadMapsAreRejectedWithLineAndColumn) {
   EXPECT_EQ(error_of("world sar\nmap\nS.V\n..\nend\n"), "m.map:4:1: row has 2 cells; the first row has 3");
   EXPECT_EQ(error_of("world sar\nmap\nS.V\n..S\nend\n"),
             "m.map:4:3: duplicate start (the first is at line 3, column 1)");
-  EXPECT_EQ(error_of("world sar\nmap\nS#V\n##.\nend\n"), "m.map:3:3: victim cannot be reached from the start");
+  EXPECT_EQ(error_of("world sar\nmap\nS#V\n##.\nend\n"),
+            "m.map:3:3: victim cannot be reached from the start");
   EXPECT_EQ(error_of("world dst\nmap\nS.\n.T\nend\n"),
             "m.map:4:2: treasure needs a finite value (an 'at ROW COL value=V' line)");
   EXPECT_EQ(error_of("world rg\nmap\nH.\n.T\nend\n"),
             "m.map:4:2: unknown character 'T' for world 'rg' (expected one of .#HGDE)");
   EXPECT_EQ(error_of("world moon\nmap\n"), "m.map:1:1: unknown world 'moon'");
   EXPECT_EQ(error_of("world sar\nmap\nS.V\n...\n"), "m.map:5:1: the grid has no 'end' line");
-  EXPECT_EQ(error_of("world sar\nmap\nS.V\nend\n"), "m.map:3:1: grid is 1x3; each side must be 2 to 64 cells");
+  EXPECT_EQ(error_of("world sar\nmap\nS.V\nend\n"),
+            "m.map:3:1: grid is 1x3; each side must be 2 to 64 cells");
   EXPECT_EQ(error_of("world sar\nmap\n...\n..V\nend\n"), "m.map:3:1: no start cell ('S')");
   EXPECT_EQ(error_of("world sar\nmap\nSFV\n...\nend\nat 0 1 path=0,1;1,2\n"),
             "m.map:3:2: path cells must be side by side, one step apart");
-  EXPECT_EQ(error_of("world sar\nmap\nSFV\n...\nend\nat 0 0 value=3\n"), "m.map:6:1: no object at row 0, column 0");
+  EXPECT_EQ(error_of("world sar\nmap\nSFV\n...\nend\nat 0 0 value=3\n"),
+            "m.map:6:1: no object at row 0, column 0");
   EXPECT_EQ(error_of("world sar\nmap\nSFV\n...\nend\nat 0 1 speed=3\n"),
             "m.map:6:1: unknown option 'speed' (expected value, path or period)");
   EXPECT_EQ(error_of("world sar\nmap\nSFV\n...\nend\nat 0 1 path=0,1;9,9\n"),
             "m.map:6:1: cell 9,9 is outside the 2x3 grid");
   EXPECT_EQ(error_of("world sar\nmap\nSFV\n...\nend\nat 0 1 period=0\n"),
             "m.map:6:1: period '0' must be a whole number of actions, 1 to 1000000");
-  EXPECT_EQ(error_of("world dst\nmap\nS.\n.T\nend\nat 1 1 value=abc\n"), "m.map:6:1: value 'abc' is not a finite number");
+  EXPECT_EQ(error_of("world dst\nmap\nS.\n.T\nend\nat 1 1 value=abc\n"),
+            "m.map:6:1: value 'abc' is not a finite number");
   EXPECT_EQ(error_of("map\n"), "m.map:1:1: 'world NAME' must come before 'map'");
   EXPECT_EQ(error_of("world sar\nmap\nS.V\n\n...\nend\n"), "m.map:4:1: blank line inside the grid");
 }
@@ -133,12 +137,14 @@ TEST(MapFile, SizesBeyondTheLimitsAreRejectedWhereTheyBegin) {
   std::string tall = "world dst\nmap\nS.\n.T\n";
   for (int r = 0; r < 63; ++r) tall += "..\n";
   EXPECT_EQ(error_of(tall + "end\n"), "m.map:67:1: the grid has more than 64 rows");
-  EXPECT_EQ(error_of("world dst\nmap\nS" + std::string(64, '.') + "\n"), "m.map:3:1: a row has more than 64 cells");
+  EXPECT_EQ(error_of("world dst\nmap\nS" + std::string(64, '.') + "\n"),
+            "m.map:3:1: a row has more than 64 cells");
   EXPECT_EQ(error_of("world dst\nmap\nS.\n.T\nend\nat 1 1 value=-2e8\n"),
             "m.map:4:2: treasure value -200000000 is beyond the limit of 1e+08 either way");
   std::string path = "0,1";
   for (int k = 0; k < 4096; ++k) path += k % 2 ? ";0,1" : ";0,2";
-  EXPECT_EQ(error_of("world sar\nmap\nSF.\n..V\nend\nat 0 1 path=" + path + "\n"), "m.map:6:1: a path has at most 4096 cells");
+  EXPECT_EQ(error_of("world sar\nmap\nSF.\n..V\nend\nat 0 1 path=" + path + "\n"),
+            "m.map:6:1: a path has at most 4096 cells");
 }
 
 TEST(MapFile, ValueAndOptionsRoundTrip) {
@@ -164,9 +170,7 @@ TEST(MapFile, DirectoriesDevicesAndFifosAreRefusedOrBounded) {
   EXPECT_EQ(error_reading("/dev/null"), "/dev/null:1:1: missing 'world NAME' line");
 }
 
-TEST(MapFile, UnreadableFileIsAMapError) {
-  EXPECT_THROW(read_map_file("/nonexistent/dir/x.map"), MapError);
-}
+TEST(MapFile, UnreadableFileIsAMapError) { EXPECT_THROW(read_map_file("/nonexistent/dir/x.map"), MapError); }
 
 TEST(MapFile, FileOnDiskIsReadWithItsPathInErrors) {
   const std::string path = ::testing::TempDir() + "/bad.map";

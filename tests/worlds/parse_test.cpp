@@ -18,7 +18,8 @@ TEST(ParseNumber, AcceptsExactlyOneDecimalNumber) {
   EXPECT_EQ(parse_number("1e-3"), 1e-3);
   EXPECT_TRUE(std::isinf(*parse_number("inf")));
   EXPECT_TRUE(std::isnan(*parse_number("nan")));
-  for (const char* bad : {"", " 0.5", "0.5 ", "0.5x", "0x10", "++1", "+-1", "--1", "1,5", "1e999", "-", "+", "."})
+  for (const char* bad :
+       {"", " 0.5", "0.5 ", "0.5x", "0x10", "++1", "+-1", "--1", "1,5", "1e999", "-", "+", "."})
     EXPECT_FALSE(parse_number(bad).has_value()) << "'" << bad << "'";
 }
 

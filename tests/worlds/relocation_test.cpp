@@ -75,7 +75,8 @@ TEST(DeepSeaTreasureRelocation, TreasureKeepsValueAndColumnAndRockFollows) {
 }
 
 TEST(WorldRelocation, ObjectsMoveExactlyEveryKEpisodes) {
-  auto world = make_world({.name = "rg", .backend = Backend::kGrid, .relocation = {.every_episodes = 3, .fraction = 0.25}});
+  auto world = make_world(
+      {.name = "rg", .backend = Backend::kGrid, .relocation = {.every_episodes = 3, .fraction = 0.25}});
   world->reset(8);
   Layout previous = world->layout();
   for (int episode = 2; episode <= 13; ++episode) {
@@ -87,7 +88,8 @@ TEST(WorldRelocation, ObjectsMoveExactlyEveryKEpisodes) {
 }
 
 TEST(WorldRelocation, SeededResetRestoresTheBaseLayout) {
-  auto world = make_world({.name = "sar", .backend = Backend::kGrid, .relocation = {.every_episodes = 1, .fraction = 0.5}});
+  auto world = make_world(
+      {.name = "sar", .backend = Backend::kGrid, .relocation = {.every_episodes = 1, .fraction = 0.5}});
   world->reset(4);
   const Layout first = world->layout();
   for (int i = 0; i < 5; ++i) world->reset();

@@ -40,7 +40,8 @@ TEST_P(RewardBounds, HoldForEveryOutcomeOfTheRulesAndAreAttained) {
   const auto world = testing::make(GetParam(), Backend::kGrid);
   const WorldSpec& spec = world->spec();
   const auto model = planning_model(world->layout());
-  Vector low = Vector::Constant(spec.reward_min.size(), 1e300), high = Vector::Constant(spec.reward_min.size(), -1e300);
+  Vector low = Vector::Constant(spec.reward_min.size(), 1e300),
+         high = Vector::Constant(spec.reward_min.size(), -1e300);
   std::vector<PlannedOutcome> out;
   for (int t = 0; t < model->horizon(); ++t)
     for (int cell = 0; cell < model->layout().cell_count(); ++cell) {
@@ -70,7 +71,9 @@ struct RandomCase {
 
 // Random actions; every step's reward and every episode's return inside the spec's bounds.
 void check_random_steps(const std::string& name, const RandomCase& c) {
-  WorldOptions options{.name = name, .backend = c.backend, .random_layout = c.random_layout,
+  WorldOptions options{.name = name,
+                       .backend = c.backend,
+                       .random_layout = c.random_layout,
                        .relocation = {.every_episodes = 5, .fraction = 0.5}};
   const auto world = make_world(options);
   const WorldSpec& spec = world->spec();
@@ -80,14 +83,19 @@ void check_random_steps(const std::string& name, const RandomCase& c) {
   int episodes = 0;
   for (int i = 0; i < c.steps; ++i) {
     const StepResult r = world->step(static_cast<int>(actions.below(kActionCount)));
-    ASSERT_TRUE(inside(r.reward, spec.reward_min, spec.reward_max)) << "step " << i << ": " << r.reward.transpose();
+    ASSERT_TRUE(inside(r.reward, spec.reward_min, spec.reward_max))
+        << "step " << i << ": " << r.reward.transpose();
     episode += r.reward;
     if (r.terminated || r.truncated) {
-      ASSERT_TRUE(inside(episode, spec.return_min, spec.return_max)) << "episode " << episodes << ": " << episode.transpose();
+      ASSERT_TRUE(inside(episode, spec.return_min, spec.return_max))
+          << "episode " << episodes << ": " << episode.transpose();
       episode.setZero();
       ++episodes;
       // Every tenth episode starts a new run, so that random layouts are drawn again.
-      if (episodes % 10 == 0) world->reset(static_cast<std::uint64_t>(episodes)); else world->reset();
+      if (episodes % 10 == 0)
+        world->reset(static_cast<std::uint64_t>(episodes));
+      else
+        world->reset();
     }
   }
   EXPECT_GT(episodes, 10);

@@ -1,10 +1,11 @@
 // Three-objective Resource Gathering, as MO-Gymnasium defines it: rewards on returning home, the
 // end of the episode on any return home, and the 10% attack that ends it with -1 enemy.
+#include "rpb/worlds/rg3.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "rpb/worlds/rg3.h"
 #include "world_testing.h"
 
 namespace rpb {
@@ -16,9 +17,9 @@ TEST_P(ResourceGathering3, BothResourcesPastTheEnemiesPayOneGoldAndOneGem) {
   auto world = testing::make("rg3", GetParam());
   world->reset(1);
   // Home (4,2) to the gem (1,4), around the enemies to the gold (0,2), and home: 18 actions.
-  const int route[] = {kEast, kEast, kNorth, kNorth, kNorth,                 // gem
-                       kWest, kSouth, kWest, kWest, kNorth, kNorth, kEast,   // gold
-                       kWest, kSouth, kSouth, kEast, kSouth, kSouth};        // home
+  const int route[] = {kEast, kEast,  kNorth, kNorth, kNorth,                 // gem
+                       kWest, kSouth, kWest,  kWest,  kNorth, kNorth, kEast,  // gold
+                       kWest, kSouth, kSouth, kEast,  kSouth, kSouth};        // home
   Vector total = Vector::Zero(3);
   StepResult r;
   for (std::size_t i = 0; i < std::size(route); ++i) {

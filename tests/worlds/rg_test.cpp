@@ -1,9 +1,10 @@
 // Resource Gathering: pick-ups, the safe return home, and the 10% attack rate.
+#include "rpb/worlds/rg.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "rpb/worlds/rg.h"
 #include "world_testing.h"
 
 namespace rpb {
@@ -12,17 +13,15 @@ namespace {
 class ResourceGathering : public ::testing::TestWithParam<Backend> {};
 
 // An arena with one fixed enemy on the top row, the gold in the bottom-left corner.
-Layout arena() {
-  return parse_map("world rg\nmap\n..E..\n.....\n.....\n.....\nG.H..\nend\n", "arena");
-}
+Layout arena() { return parse_map("world rg\nmap\n..E..\n.....\n.....\n.....\nG.H..\nend\n", "arena"); }
 
 TEST_P(ResourceGathering, GatheringBothResourcesAndReturningHomePaysTwo) {
   auto world = testing::make("rg", GetParam());
   world->reset(1);
   // Around the enemies: to the gold at (0,2), back, then to the gem at (1,4), and home.
-  const int route[] = {kNorth, kNorth, kWest, kNorth, kNorth, kEast,   // gold
-                       kWest, kSouth, kSouth, kEast, kEast, kEast, kNorth,  // gem
-                       kSouth, kSouth, kSouth, kWest, kWest};
+  const int route[] = {kNorth, kNorth, kWest,  kNorth, kNorth, kEast,          // gold
+                       kWest,  kSouth, kSouth, kEast,  kEast,  kEast, kNorth,  // gem
+                       kSouth, kSouth, kSouth, kWest,  kWest};
   Vector total = Vector::Zero(2);
   StepResult r;
   for (std::size_t i = 0; i < std::size(route); ++i) {

@@ -132,14 +132,16 @@ TEST(Rng, BetweenGivesTheReferenceIntegersInclusive) {
   // r = Rng(7); [r.between(-3, 3) for _ in range(10)]
   constexpr std::array<int, 10> kExpected = {1, -2, 2, 3, 3, 3, -3, -3, -1, -2};
   Rng rng(7);
-  for (std::size_t i = 0; i < kExpected.size(); ++i) EXPECT_EQ(rng.between(-3, 3), kExpected[i]) << "draw " << i;
+  for (std::size_t i = 0; i < kExpected.size(); ++i)
+    EXPECT_EQ(rng.between(-3, 3), kExpected[i]) << "draw " << i;
   Rng single(7);
   EXPECT_EQ(single.between(5, 5), 5);
 }
 
 TEST(Rng, ChanceGivesTheReferenceCoinFlips) {
   // r = Rng(7); [int(r.chance(0.3)) for _ in range(10)]
-  constexpr std::array<bool, 10> kExpected = {false, true, false, false, false, false, true, true, false, true};
+  constexpr std::array<bool, 10> kExpected = {false, true, false, false, false,
+                                              false, true, true,  false, true};
   Rng rng(7);
   for (std::size_t i = 0; i < kExpected.size(); ++i) EXPECT_EQ(rng.chance(0.3), kExpected[i]) << "draw " << i;
   Rng edges(7);

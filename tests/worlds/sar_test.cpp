@@ -1,7 +1,8 @@
 // Search and Rescue: death times, rescues, fire and the obstacle penalty.
+#include "rpb/worlds/sar.h"
+
 #include <gtest/gtest.h>
 
-#include "rpb/worlds/sar.h"
 #include "world_testing.h"
 
 namespace rpb {
@@ -46,7 +47,8 @@ TEST(SarRules, DeathTimesAreUniformOverTheDocumentedRange) {
       sum += state.death[v];
     }
   }
-  for (int t = 0; t <= SarRules::kDeathMax; ++t) EXPECT_EQ(seen[static_cast<std::size_t>(t)] > 0, t >= SarRules::kDeathMin) << t;
+  for (int t = 0; t <= SarRules::kDeathMax; ++t)
+    EXPECT_EQ(seen[static_cast<std::size_t>(t)] > 0, t >= SarRules::kDeathMin) << t;
   const double mean = sum / (episodes * kVictims);
   EXPECT_NEAR(mean, (SarRules::kDeathMin + SarRules::kDeathMax) / 2.0, 0.3);  // sd of the mean 0.15
 }

@@ -32,7 +32,9 @@ TEST(StateEncodings, PaperStatesForgetWhatIsCarriedAndWhoWaits) {
     WorldChance chance(rng);
     RgRules::State state = RgRules::begin(model, rng);
     const int before = RgRules::step(model, state, {.from = home, .cell = west}, 1, chance).state;
-    RgRules::step(model, state, {.from = west, .cell = rg.items[gold].cell, .touched = std::uint64_t{1} << gold}, 2, chance);
+    RgRules::step(model, state,
+                  {.from = west, .cell = rg.items[gold].cell, .touched = std::uint64_t{1} << gold}, 2,
+                  chance);
     const int after = RgRules::step(model, state, {.from = home, .cell = west}, 3, chance).state;
     if (e == StateEncoding::kPaper) {
       EXPECT_EQ(before, west * 8);  // <X, Y, G, Gem, E> with no flag set

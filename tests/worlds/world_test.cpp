@@ -27,8 +27,11 @@ TEST(MakeWorld, RefusesALayoutWithMoreStatesThanTheLimit) {
   // Four victims on the same grid: 524,288 states.
   std::string small = "world sar\nmap\nS" + std::string(59, '.') + "VVVV\n";
   for (int r = 1; r < 64; ++r) small += std::string(64, '.') + "\n";
-  EXPECT_EQ(make_world({.name = "sar", .backend = Backend::kGrid, .layout = parse_map(small + "end\n", "s.map")})
-                ->spec().state_count, 524288);
+  EXPECT_EQ(
+      make_world({.name = "sar", .backend = Backend::kGrid, .layout = parse_map(small + "end\n", "s.map")})
+          ->spec()
+          .state_count,
+      524288);
 }
 
 TEST(MakeWorld, RefusesTicksPerActionOutsideTheirRange) {

@@ -97,8 +97,11 @@ class RulesPlanningModel final : public PlanningModel {
       typename Rules::State s = Rules::plan_state(model_, state);
       const Outcome o = Rules::step(model_, s, move, t + 1, chance);
       if (chance.probability() > 0)
-        out.push_back({.p = chance.probability(), .reward = o.reward, .cell = o.teleport >= 0 ? o.teleport : move.cell,
-                       .state = Rules::plan_index(model_, s), .terminal = o.terminated});
+        out.push_back({.p = chance.probability(),
+                       .reward = o.reward,
+                       .cell = o.teleport >= 0 ? o.teleport : move.cell,
+                       .state = Rules::plan_index(model_, s),
+                       .terminal = o.terminated});
     } while (chance.next_branch());
   }
 
@@ -122,8 +125,8 @@ WorldDefinition define_world(WorldDefinition definition) {
   definition.planning = [](const Layout& layout) -> std::unique_ptr<PlanningModel> {
     const auto model = Rules::model(layout, StateEncoding::kMarkov);
     const WorldSpec spec = Rules::spec(model, layout);
-    return std::make_unique<RulesPlanningModel<Rules>>(layout, spec.step_limit,
-                                                       static_cast<int>(world_definition(layout.world).objectives.size()));
+    return std::make_unique<RulesPlanningModel<Rules>>(
+        layout, spec.step_limit, static_cast<int>(world_definition(layout.world).objectives.size()));
   };
   return definition;
 }

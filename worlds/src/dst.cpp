@@ -41,7 +41,9 @@ WorldDefinition deep_sea(std::string name, std::string title) {
         return items_of_kind(l, ItemKind::kTreasure) ? "" : "a dst map needs at least one treasure";
       },
       .relocation = RelocationPolicy::kColumnDepth,
-      .look = {.ground = {0.55f, 0.72f, 0.88f}, .grid_lines = {0.40f, 0.55f, 0.72f}, .walls = {0.33f, 0.29f, 0.26f},
+      .look = {.ground = {0.55f, 0.72f, 0.88f},
+               .grid_lines = {0.40f, 0.55f, 0.72f},
+               .walls = {0.33f, 0.29f, 0.26f},
                .solids = BodyKind::kWall},
       .paper_programme = false,
   });

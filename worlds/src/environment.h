@@ -66,11 +66,15 @@ class Environment final : public World {
 
   StepResult step(int action) override { return advance(action, nullptr); }
 
-  StepResult step_observed(int action, const TickObserver& observer) override { return advance(action, &observer); }
+  StepResult step_observed(int action, const TickObserver& observer) override {
+    return advance(action, &observer);
+  }
 
   void teleport(int cell) override { motion_.place(cell, step_); }
 
-  Snapshot snapshot() const override { return scene(static_cast<double>(step_), motion_.agent_position(), state_); }
+  Snapshot snapshot() const override {
+    return scene(static_cast<double>(step_), motion_.agent_position(), state_);
+  }
 
   Snapshot snapshot_at(double fraction) const override {
     if (step_ == 0 || samples_.empty() || fraction >= 1.0) return snapshot();
@@ -132,13 +136,19 @@ class Environment final : public World {
   // The scene with hazards at `time` (actions since the episode began), the agent at `agent`,
   // and the objects' statuses as `state` has them.
   Snapshot scene(double time, Point agent, const typename Rules::State& state) const {
-    Snapshot snap{.world = spec_.name, .rows = layout_.rows, .cols = layout_.cols, .episode = episode_, .step = step_};
+    Snapshot snap{
+        .world = spec_.name, .rows = layout_.rows, .cols = layout_.cols, .episode = episode_, .step = step_};
     std::vector<Body> items;
     for (std::size_t i = 0; i < layout_.items.size(); ++i) {
       const Item& item = layout_.items[i];
       const Point p = item.moves() ? item_position_at(layout_, item, time) : cell_center(layout_, item.cell);
-      items.push_back(Body{.kind = kind_info(item.kind).body, .x = p.x, .y = p.y, .z = 0.5, .value = item.value,
-                           .moving = item.moves(), .item = static_cast<int>(i)});
+      items.push_back(Body{.kind = kind_info(item.kind).body,
+                           .x = p.x,
+                           .y = p.y,
+                           .z = 0.5,
+                           .value = item.value,
+                           .moving = item.moves(),
+                           .item = static_cast<int>(i)});
     }
     Rules::describe(model_, state, items);
     const double w = layout_.cols, h = layout_.rows;
@@ -157,8 +167,13 @@ class Environment final : public World {
     }
     snap.bodies.insert(snap.bodies.end(), items.begin(), items.end());
     const double d = 2 * options_.physics.agent_radius;
-    snap.bodies.push_back({.kind = BodyKind::kAgent, .x = agent.x, .y = agent.y, .z = d / 2,
-                           .size_x = d, .size_y = d, .size_z = d});
+    snap.bodies.push_back({.kind = BodyKind::kAgent,
+                           .x = agent.x,
+                           .y = agent.y,
+                           .z = d / 2,
+                           .size_x = d,
+                           .size_y = d,
+                           .size_z = d});
     return snap;
   }
 
@@ -180,8 +195,8 @@ class Environment final : public World {
   bool random_start_;
   Rng rng_;
   typename Rules::State state_{};
-  typename Rules::State before_{};                // the state before the last action
-  std::vector<std::pair<double, Point>> samples_; // the agent's path during the last observed action
+  typename Rules::State before_{};                 // the state before the last action
+  std::vector<std::pair<double, Point>> samples_;  // the agent's path during the last observed action
   std::int64_t episode_ = 0;
   std::int64_t step_ = 0;
   std::uint32_t episode_events_ = 0;

@@ -19,10 +19,14 @@ std::size_t utf8_sequence(std::string_view s) {
   const auto b0 = static_cast<unsigned char>(s[0]);
   std::size_t n = 0;
   std::uint32_t cp = 0;
-  if (b0 >= 0xc2 && b0 <= 0xdf) n = 2, cp = b0 & 0x1f;
-  else if (b0 >= 0xe0 && b0 <= 0xef) n = 3, cp = b0 & 0x0f;
-  else if (b0 >= 0xf0 && b0 <= 0xf4) n = 4, cp = b0 & 0x07;
-  else return 0;
+  if (b0 >= 0xc2 && b0 <= 0xdf)
+    n = 2, cp = b0 & 0x1f;
+  else if (b0 >= 0xe0 && b0 <= 0xef)
+    n = 3, cp = b0 & 0x0f;
+  else if (b0 >= 0xf0 && b0 <= 0xf4)
+    n = 4, cp = b0 & 0x07;
+  else
+    return 0;
   if (s.size() < n) return 0;
   for (std::size_t i = 1; i < n; ++i) {
     const auto b = static_cast<unsigned char>(s[i]);
@@ -76,7 +80,9 @@ std::string escaped(std::string_view text, std::size_t max_bytes, bool escape_ba
 
 std::string excerpt(std::string_view text, std::size_t max_bytes) { return escaped(text, max_bytes, true); }
 
-std::string safe_line(std::string_view message, std::size_t max_bytes) { return escaped(message, max_bytes, false); }
+std::string safe_line(std::string_view message, std::size_t max_bytes) {
+  return escaped(message, max_bytes, false);
+}
 
 std::string quote_path(std::string_view path) { return excerpt(path, kPathExcerptBytes); }
 
@@ -87,7 +93,8 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes, std:
   Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC)};
   if (file.fd < 0) throw InputError(fmt::format("{}: cannot read {}: {}", name, what, std::strerror(errno)));
   struct stat st {};
-  if (::fstat(file.fd, &st) != 0) throw InputError(fmt::format("{}: cannot read {}: {}", name, what, std::strerror(errno)));
+  if (::fstat(file.fd, &st) != 0)
+    throw InputError(fmt::format("{}: cannot read {}: {}", name, what, std::strerror(errno)));
   if (S_ISDIR(st.st_mode)) throw InputError(fmt::format("{}: is a directory, not a {}", name, what));
   const auto too_large = [&] {
     return InputError(fmt::format("{}: the {} is larger than the {}-byte limit", name, what, max_bytes));
@@ -105,7 +112,8 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes, std:
     if (text.size() + static_cast<std::size_t>(n) > max_bytes) throw too_large();
     text.append(buffer, static_cast<std::size_t>(n));
     const std::size_t head = std::min(text.size(), magic.size());
-    if (text.compare(0, head, magic.substr(0, head)) != 0) throw InputError(fmt::format("{}: not a {}", name, what));
+    if (text.compare(0, head, magic.substr(0, head)) != 0)
+      throw InputError(fmt::format("{}: not a {}", name, what));
   }
   if (text.size() < magic.size()) throw InputError(fmt::format("{}: not a {}", name, what));
   return text;

@@ -10,11 +10,21 @@ int neighbour(const Layout& layout, int cell, int action) {
   int row = layout.row_of(cell);
   int col = layout.col_of(cell);
   switch (action) {
-    case kEast: ++col; break;
-    case kWest: --col; break;
-    case kNorth: --row; break;
-    case kSouth: ++row; break;
-    default: assert(false && "action out of range"); return -1;
+    case kEast:
+      ++col;
+      break;
+    case kWest:
+      --col;
+      break;
+    case kNorth:
+      --row;
+      break;
+    case kSouth:
+      ++row;
+      break;
+    default:
+      assert(false && "action out of range");
+      return -1;
   }
   if (row < 0 || row >= layout.rows || col < 0 || col >= layout.cols) return -1;
   return layout.cell(row, col);
@@ -59,8 +69,10 @@ Point item_position_at(const Layout& layout, const Item& item, double time) {
   const double k = std::floor(s);
   const double frac = s - k;
   const auto ki = static_cast<std::int64_t>(k);
-  const Point a = cell_center(layout, item.path[static_cast<std::size_t>(patrol_index(item.path.size(), ki))]);
-  const Point b = cell_center(layout, item.path[static_cast<std::size_t>(patrol_index(item.path.size(), ki + 1))]);
+  const Point a =
+      cell_center(layout, item.path[static_cast<std::size_t>(patrol_index(item.path.size(), ki))]);
+  const Point b =
+      cell_center(layout, item.path[static_cast<std::size_t>(patrol_index(item.path.size(), ki + 1))]);
   return {a.x + (b.x - a.x) * frac, a.y + (b.y - a.y) * frac};
 }
 

@@ -1,11 +1,11 @@
 #include "rpb/worlds/map_file.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/kinds.h"
@@ -32,7 +32,8 @@ std::string kinds_that(bool KindInfo::*property, bool plural) {
   for (const KindInfo& k : item_kinds())
     if (k.*property) names.emplace_back(plural ? k.plural : k.name);
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : (i + 1 == names.size() ? " and " : ", ")) + names[i];
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : (i + 1 == names.size() ? " and " : ", ")) + names[i];
   return out;
 }
 std::string patrolling_kinds() { return kinds_that(&KindInfo::may_patrol, true); }
@@ -53,8 +54,8 @@ std::optional<Problem> find_problem(const Layout& l) {
   const WorldDefinition* world = find_world(l.world);
   if (world == nullptr) return Problem{-1, fmt::format("unknown world '{}'", excerpt(l.world))};
   if (l.rows < kMinSide || l.rows > kMaxSide || l.cols < kMinSide || l.cols > kMaxSide)
-    return Problem{-1, fmt::format("grid is {}x{}; each side must be {} to {} cells", l.rows,
-                                   l.cols, kMinSide, kMaxSide)};
+    return Problem{-1, fmt::format("grid is {}x{}; each side must be {} to {} cells", l.rows, l.cols,
+                                   kMinSide, kMaxSide)};
   if (l.solid.size() != static_cast<std::size_t>(l.cell_count()))
     return Problem{-1, "solid flags do not match the grid size"};
   if (l.start < 0 || l.start >= l.cell_count() || l.is_solid(l.start))
@@ -72,21 +73,24 @@ std::optional<Problem> find_problem(const Layout& l) {
       return Problem{item.cell, fmt::format("a {} does not belong in world '{}'", kind.name, l.world)};
     if (l.is_solid(item.cell)) return Problem{item.cell, fmt::format("{} on a solid cell", kind.name)};
     if (item.cell == l.start) return Problem{item.cell, fmt::format("{} on the start cell", kind.name)};
-    if (owner[static_cast<std::size_t>(item.cell)] >= 0)
-      return Problem{item.cell, "two objects on one cell"};
+    if (owner[static_cast<std::size_t>(item.cell)] >= 0) return Problem{item.cell, "two objects on one cell"};
     owner[static_cast<std::size_t>(item.cell)] = static_cast<int>(i);
     // A goal that ends the episode (a treasure) can be entered but not passed through.
     if (kind.has_value) stops[static_cast<std::size_t>(item.cell)] = 1;
     if (kind.has_value && !std::isfinite(item.value))
-      return Problem{item.cell, fmt::format("{} needs a finite value (an 'at ROW COL value=V' line)", kind.name)};
+      return Problem{item.cell,
+                     fmt::format("{} needs a finite value (an 'at ROW COL value=V' line)", kind.name)};
     if (std::abs(item.value) > kMaxValue)
-      return Problem{item.cell, fmt::format("{} value {} is beyond the limit of {:g} either way", kind.name, item.value, kMaxValue)};
+      return Problem{item.cell, fmt::format("{} value {} is beyond the limit of {:g} either way", kind.name,
+                                            item.value, kMaxValue)};
     if (item.period < 1 || item.period > kMaxPeriod)
       return Problem{item.cell, fmt::format("period must be 1 to {} actions", kMaxPeriod)};
-    if (item.path.size() > kMaxPathCells) return Problem{item.cell, fmt::format("a path has at most {} cells", kMaxPathCells)};
+    if (item.path.size() > kMaxPathCells)
+      return Problem{item.cell, fmt::format("a path has at most {} cells", kMaxPathCells)};
     if (!item.path.empty()) {
       if (!kind.may_patrol)
-        return Problem{item.cell, fmt::format("a {} cannot move; only {} patrol", kind.name, patrolling_kinds())};
+        return Problem{item.cell,
+                       fmt::format("a {} cannot move; only {} patrol", kind.name, patrolling_kinds())};
       if (item.path.front() != item.cell)
         return Problem{item.cell, "a path must begin at the object's own cell"};
       for (std::size_t k = 0; k < item.path.size(); ++k) {
@@ -109,7 +113,8 @@ std::optional<Problem> find_problem(const Layout& l) {
   const auto reach = reachable_cells(l, l.start, stops);
   for (const Item& item : l.items)
     if (kind_info(item.kind).goal && !reach[static_cast<std::size_t>(item.cell)])
-      return Problem{item.cell, fmt::format("{} cannot be reached from the start", kind_info(item.kind).name)};
+      return Problem{item.cell,
+                     fmt::format("{} cannot be reached from the start", kind_info(item.kind).name)};
   return std::nullopt;
 }
 
@@ -123,7 +128,8 @@ std::string trim(std::string_view s) {
 // The words of a trimmed, non-empty line: never empty.
 std::vector<std::string> split_words(std::string_view s) {
   std::vector<std::string> words;
-  for (std::size_t b = s.find_first_not_of(kBlanks); b != std::string_view::npos; b = s.find_first_not_of(kBlanks, b)) {
+  for (std::size_t b = s.find_first_not_of(kBlanks); b != std::string_view::npos;
+       b = s.find_first_not_of(kBlanks, b)) {
     const std::size_t e = std::min(s.find_first_of(kBlanks, b), s.size());
     words.emplace_back(s.substr(b, e - b));
     b = e;
@@ -177,7 +183,8 @@ class Parser {
       if (section == kHeader) {
         if (words[0] == "world") {
           if (words.size() != 2) fail(line, col, "expected 'world NAME'");
-          if (find_world(words[1]) == nullptr) fail(line, col, fmt::format("unknown world '{}'", excerpt(words[1])));
+          if (find_world(words[1]) == nullptr)
+            fail(line, col, fmt::format("unknown world '{}'", excerpt(words[1])));
           layout_.world = words[1];
         } else if (words[0] == "map") {
           if (layout_.world.empty()) fail(line, col, "'world NAME' must come before 'map'");
@@ -187,7 +194,8 @@ class Parser {
         }
         continue;
       }
-      if (words[0] != "at") fail(line, col, fmt::format("unexpected '{}' (expected 'at ROW COL key=value')", excerpt(words[0])));
+      if (words[0] != "at")
+        fail(line, col, fmt::format("unexpected '{}' (expected 'at ROW COL key=value')", excerpt(words[0])));
       apply_options(words, line, col);
     }
     if (layout_.world.empty()) fail(line + 1, 1, "missing 'world NAME' line");
@@ -214,31 +222,35 @@ class Parser {
     layout_.cols = static_cast<int>(grid[0].size());
     if (layout_.rows > kMaxSide || layout_.cols > kMaxSide || layout_.rows < kMinSide ||
         layout_.cols < kMinSide)
-      fail(first_line, 1, fmt::format("grid is {}x{}; each side must be {} to {} cells",
-                                      layout_.rows, layout_.cols, kMinSide, kMaxSide));
+      fail(first_line, 1,
+           fmt::format("grid is {}x{}; each side must be {} to {} cells", layout_.rows, layout_.cols,
+                       kMinSide, kMaxSide));
     layout_.solid.assign(static_cast<std::size_t>(layout_.cell_count()), 0);
     int start_line = 0, start_col = 0;
     for (int r = 0; r < layout_.rows; ++r) {
       const std::string& row = grid[static_cast<std::size_t>(r)];
       if (static_cast<int>(row.size()) != layout_.cols)
-        fail(first_line + r, 1, fmt::format("row has {} cells; the first row has {}", row.size(), layout_.cols));
+        fail(first_line + r, 1,
+             fmt::format("row has {} cells; the first row has {}", row.size(), layout_.cols));
       for (int c = 0; c < layout_.cols; ++c) {
         const char ch = row[static_cast<std::size_t>(c)];
         const int cell = layout_.cell(r, c);
         if (chars.find(ch) == std::string::npos)
-          fail(first_line + r, c + 1, fmt::format("unknown character '{}' for world '{}' (expected one of {})",
-                                                  excerpt(std::string_view(&ch, 1)), layout_.world, chars));
+          fail(first_line + r, c + 1,
+               fmt::format("unknown character '{}' for world '{}' (expected one of {})",
+                           excerpt(std::string_view(&ch, 1)), layout_.world, chars));
         if (ch == '#') {
           layout_.solid[static_cast<std::size_t>(cell)] = 1;
         } else if (ch == world.start_symbol) {
           if (start_line != 0)
-            fail(first_line + r, c + 1, fmt::format("duplicate start (the first is at line {}, column {})",
-                                                    start_line, start_col));
+            fail(first_line + r, c + 1,
+                 fmt::format("duplicate start (the first is at line {}, column {})", start_line, start_col));
           start_line = first_line + r;
           start_col = c + 1;
           layout_.start = cell;
         } else if (const KindInfo* kind = kind_of_symbol(ch)) {
-          layout_.items.push_back(Item{.kind = kind->kind, .cell = cell, .value = kind->has_value ? NAN : 0.0});
+          layout_.items.push_back(
+              Item{.kind = kind->kind, .cell = cell, .value = kind->has_value ? NAN : 0.0});
         }
       }
     }
@@ -251,7 +263,8 @@ class Parser {
     const auto c = comma == std::string_view::npos ? std::nullopt : parse_int(s.substr(comma + 1));
     if (!r || !c) fail(line, col, fmt::format("expected ROW,COL but found '{}'", excerpt(s)));
     if (*r < 0 || *r >= layout_.rows || *c < 0 || *c >= layout_.cols)
-      fail(line, col, fmt::format("cell {},{} is outside the {}x{} grid", *r, *c, layout_.rows, layout_.cols));
+      fail(line, col,
+           fmt::format("cell {},{} is outside the {}x{} grid", *r, *c, layout_.rows, layout_.cols));
     return {static_cast<int>(*r), static_cast<int>(*c)};
   }
 
@@ -261,7 +274,8 @@ class Parser {
     const auto c = parse_int(words[2]);
     if (!row || !c) fail(line, col, "ROW and COL must be integers");
     if (*row < 0 || *row >= layout_.rows || *c < 0 || *c >= layout_.cols)
-      fail(line, col, fmt::format("cell {},{} is outside the {}x{} grid", *row, *c, layout_.rows, layout_.cols));
+      fail(line, col,
+           fmt::format("cell {},{} is outside the {}x{} grid", *row, *c, layout_.rows, layout_.cols));
     const int cell = layout_.cell(static_cast<int>(*row), static_cast<int>(*c));
     auto it = std::find_if(layout_.items.begin(), layout_.items.end(),
                            [&](const Item& i) { return i.cell == cell; });
@@ -269,18 +283,23 @@ class Parser {
     for (std::size_t w = 3; w < words.size(); ++w) {
       const std::string& kv = words[w];
       const auto eq = kv.find('=');
-      if (eq == std::string::npos) fail(line, col, fmt::format("expected key=value but found '{}'", excerpt(kv)));
+      if (eq == std::string::npos)
+        fail(line, col, fmt::format("expected key=value but found '{}'", excerpt(kv)));
       const std::string key = kv.substr(0, eq);
       const std::string value = kv.substr(eq + 1);
       if (key == "value") {
         const std::optional<double> v = parse_number(value);
-        if (!v || !std::isfinite(*v)) fail(line, col, fmt::format("value '{}' is not a finite number", excerpt(value)));
-        if (!kind_info(it->kind).has_value) fail(line, col, fmt::format("only a {} has a value", valued_kinds()));
+        if (!v || !std::isfinite(*v))
+          fail(line, col, fmt::format("value '{}' is not a finite number", excerpt(value)));
+        if (!kind_info(it->kind).has_value)
+          fail(line, col, fmt::format("only a {} has a value", valued_kinds()));
         it->value = *v;
       } else if (key == "period") {
         const auto p = parse_int(value);
         if (!p || *p < 1 || *p > kMaxPeriod)
-          fail(line, col, fmt::format("period '{}' must be a whole number of actions, 1 to {}", excerpt(value), kMaxPeriod));
+          fail(line, col,
+               fmt::format("period '{}' must be a whole number of actions, 1 to {}", excerpt(value),
+                           kMaxPeriod));
         it->period = static_cast<int>(*p);
       } else if (key == "path") {
         it->path.clear();
@@ -288,7 +307,8 @@ class Parser {
         while (from <= value.size()) {
           auto to = value.find(';', from);
           if (to == std::string::npos) to = value.size();
-          if (it->path.size() == kMaxPathCells) fail(line, col, fmt::format("a path has at most {} cells", kMaxPathCells));
+          if (it->path.size() == kMaxPathCells)
+            fail(line, col, fmt::format("a path has at most {} cells", kMaxPathCells));
           const auto [pr, pc] = parse_cell(std::string_view(value).substr(from, to - from), line, col);
           it->path.push_back(layout_.cell(pr, pc));
           from = to + 1;
@@ -349,7 +369,8 @@ std::string format_map(const Layout& l) {
         options += fmt::format("{}{},{}", k ? ";" : "", l.row_of(item.path[k]), l.col_of(item.path[k]));
     }
     if (item.period != Item{}.period) options += fmt::format(" period={}", item.period);
-    if (!options.empty()) out += fmt::format("at {} {}{}\n", l.row_of(item.cell), l.col_of(item.cell), options);
+    if (!options.empty())
+      out += fmt::format("at {} {}{}\n", l.row_of(item.cell), l.col_of(item.cell), options);
   }
   return out;
 }

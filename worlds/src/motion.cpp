@@ -8,7 +8,8 @@ void GridMotion::load(const Layout& layout) {
   layout_ = &layout;
   next_.assign(static_cast<std::size_t>(layout.cell_count() * kActionCount), 0);
   for (int c = 0; c < layout.cell_count(); ++c)
-    for (int a = 0; a < kActionCount; ++a) next_[static_cast<std::size_t>(c * kActionCount + a)] = grid_move(layout, c, a, 0).cell;
+    for (int a = 0; a < kActionCount; ++a)
+      next_[static_cast<std::size_t>(c * kActionCount + a)] = grid_move(layout, c, a, 0).cell;
   static_mask_.assign(static_cast<std::size_t>(layout.cell_count()), 0);
   moving_.clear();
   for (std::size_t i = 0; i < layout.items.size(); ++i) {
@@ -29,7 +30,8 @@ Move GridMotion::move(int action, std::int64_t step, const TickObserver* observe
   if (observer) (*observer)(1.0, agent_position());
   std::uint64_t touched = static_mask_[static_cast<std::size_t>(cell_)];
   for (const int i : moving_)
-    if (item_cell_at(layout_->items[static_cast<std::size_t>(i)], step + 1) == cell_) touched |= std::uint64_t{1} << i;
+    if (item_cell_at(layout_->items[static_cast<std::size_t>(i)], step + 1) == cell_)
+      touched |= std::uint64_t{1} << i;
   return {.from = from, .cell = cell_, .touched = touched};
 }
 

@@ -35,9 +35,9 @@ class GridMotion {
  private:
   const Layout* layout_ = nullptr;
   int cell_ = 0;
-  std::vector<int> next_;                  // cell * 4 + action -> grid_move's cell
-  std::vector<std::uint64_t> static_mask_; // per cell: the items that never move and are there
-  std::vector<int> moving_;                // indices of moving items
+  std::vector<int> next_;                   // cell * 4 + action -> grid_move's cell
+  std::vector<std::uint64_t> static_mask_;  // per cell: the items that never move and are there
+  std::vector<int> moving_;                 // indices of moving items
 };
 
 /// The Bullet model.

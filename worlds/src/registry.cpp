@@ -48,7 +48,8 @@ std::string world_list(std::string_view last_separator) {
 
 const WorldDefinition& world_definition(std::string_view name) {
   if (const WorldDefinition* d = find_world(name)) return *d;
-  throw std::invalid_argument(fmt::format("unknown world '{}' (expected one of {})", excerpt(name), world_list(", ")));
+  throw std::invalid_argument(
+      fmt::format("unknown world '{}' (expected one of {})", excerpt(name), world_list(", ")));
 }
 
 const std::string& default_world() { return world_registry().front().name; }
@@ -68,7 +69,8 @@ std::vector<std::string> world_names() {
 
 std::unique_ptr<PlanningModel> planning_model(const Layout& layout) {
   const WorldDefinition* d = find_world(layout.world);
-  if (d == nullptr || !d->planning) throw std::invalid_argument(fmt::format("no planning model for world '{}'", layout.world));
+  if (d == nullptr || !d->planning)
+    throw std::invalid_argument(fmt::format("no planning model for world '{}'", layout.world));
   return d->planning(layout);
 }
 

@@ -38,7 +38,8 @@ bool move_treasure_depth(Layout& l, int index, Rng& rng) {
     const int depth = rng.between(1, l.rows - 1);
     for (int r = 0; r < l.rows; ++r) trial.solid[static_cast<std::size_t>(l.cell(r, col))] = r > depth;
     trial.items[static_cast<std::size_t>(index)].cell = l.cell(depth, col);
-    if (trial.items[static_cast<std::size_t>(index)].cell == l.items[static_cast<std::size_t>(index)].cell) continue;
+    if (trial.items[static_cast<std::size_t>(index)].cell == l.items[static_cast<std::size_t>(index)].cell)
+      continue;
     if (!layout_problem(trial).empty()) continue;
     l = std::move(trial);
     return true;
@@ -64,7 +65,10 @@ bool move_object(Layout& l, int object, Rng& rng) {
       bool fits = true;
       for (int& c : item.path) {
         const int r = l.row_of(c) + dr, k = l.col_of(c) + dc;
-        if (r < 0 || r >= l.rows || k < 0 || k >= l.cols) { fits = false; break; }
+        if (r < 0 || r >= l.rows || k < 0 || k >= l.cols) {
+          fits = false;
+          break;
+        }
         c = l.cell(r, k);
         if (taken[static_cast<std::size_t>(c)]) fits = false;
       }

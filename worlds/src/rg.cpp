@@ -19,9 +19,11 @@ ResourceLayout ResourceLayout::of(const Layout& layout) {
 }
 
 std::string ResourceLayout::problem(const Layout& l) {
-  const int gold = std::popcount(items_of_kind(l, ItemKind::kGold)), gems = std::popcount(items_of_kind(l, ItemKind::kGem));
+  const int gold = std::popcount(items_of_kind(l, ItemKind::kGold)),
+            gems = std::popcount(items_of_kind(l, ItemKind::kGem));
   if (gold > 1 || gems > 1 || gold + gems == 0)
-    return fmt::format("a map of world '{}' needs one gold or one gem or both, and at most one of each", l.world);
+    return fmt::format("a map of world '{}' needs one gold or one gem or both, and at most one of each",
+                       l.world);
   return {};
 }
 
@@ -41,8 +43,10 @@ WorldSpec RgRules::spec(const Model& m, const Layout& layout) {
 }
 
 void RgRules::describe(const Model& m, const State& s, std::vector<Body>& items) {
-  if (m.resources.gold >= 0 && s.gold) items[static_cast<std::size_t>(m.resources.gold)].status = BodyStatus::kTaken;
-  if (m.resources.gem >= 0 && s.gem) items[static_cast<std::size_t>(m.resources.gem)].status = BodyStatus::kTaken;
+  if (m.resources.gold >= 0 && s.gold)
+    items[static_cast<std::size_t>(m.resources.gold)].status = BodyStatus::kTaken;
+  if (m.resources.gem >= 0 && s.gem)
+    items[static_cast<std::size_t>(m.resources.gem)].status = BodyStatus::kTaken;
 }
 
 const WorldDefinition& rg_world() {

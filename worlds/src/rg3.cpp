@@ -15,8 +15,10 @@ WorldSpec Rg3Rules::spec(const Model& m, const Layout& layout) {
 }
 
 void Rg3Rules::describe(const Model& m, const State& s, std::vector<Body>& items) {
-  if (m.resources.gold >= 0 && s.gold) items[static_cast<std::size_t>(m.resources.gold)].status = BodyStatus::kTaken;
-  if (m.resources.gem >= 0 && s.gem) items[static_cast<std::size_t>(m.resources.gem)].status = BodyStatus::kTaken;
+  if (m.resources.gold >= 0 && s.gold)
+    items[static_cast<std::size_t>(m.resources.gold)].status = BodyStatus::kTaken;
+  if (m.resources.gem >= 0 && s.gem)
+    items[static_cast<std::size_t>(m.resources.gem)].status = BodyStatus::kTaken;
 }
 
 const WorldDefinition& rg3_world() {
@@ -30,8 +32,15 @@ const WorldDefinition& rg3_world() {
       .look = {.home_pad = true},
       .default_gamma = 0.95,  // as rg: no objective counts time
       // Nine preferences spread over the three-objective simplex (the paper's Table has two).
-      .schedule = {{0.2, 0.4, 0.4}, {0.1, 0.8, 0.1}, {0.1, 0.1, 0.8}, {0.4, 0.3, 0.3}, {0.05, 0.6, 0.35},
-                   {0.6, 0.2, 0.2}, {0.1, 0.45, 0.45}, {0.3, 0.1, 0.6}, {0.15, 0.7, 0.15}},
+      .schedule = {{0.2, 0.4, 0.4},
+                   {0.1, 0.8, 0.1},
+                   {0.1, 0.1, 0.8},
+                   {0.4, 0.3, 0.3},
+                   {0.05, 0.6, 0.35},
+                   {0.6, 0.2, 0.2},
+                   {0.1, 0.45, 0.45},
+                   {0.3, 0.1, 0.6},
+                   {0.15, 0.7, 0.15}},
   });
   return definition;
 }

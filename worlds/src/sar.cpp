@@ -16,8 +16,9 @@ SarRules::Model SarRules::model(const Layout& layout, StateEncoding encoding) {
 }
 
 WorldSpec SarRules::spec(const Model& m, const Layout& layout) {
-  WorldSpec spec{.state_count = m.markov ? (layout.cell_count() * 8) << m.victims.size() : layout.cell_count() * 8,
-                 .step_limit = kStepLimit};
+  WorldSpec spec{
+      .state_count = m.markov ? (layout.cell_count() * 8) << m.victims.size() : layout.cell_count() * 8,
+      .step_limit = kStepLimit};
   spec.return_min = Vector{{kFirePenalty * kStepLimit, (-1.0 + kBumpPenalty) * kStepLimit}};
   spec.return_max = Vector{{0.0, -1.0}};
   // One action: fire 0 or kFirePenalty; time -1, or -1 + kBumpPenalty when blocked.
@@ -32,7 +33,9 @@ SarRules::State SarRules::begin(const Model& m, Rng& rng) {
   return s;
 }
 
-int SarRules::start_state(const Model& m, const State& s, int cell) { return encode(m, s, cell, false, false, false); }
+int SarRules::start_state(const Model& m, const State& s, int cell) {
+  return encode(m, s, cell, false, false, false);
+}
 
 double SarRules::death_hazard(std::int64_t t) {
   // A death time uniform on [kDeathMin, kDeathMax], given that it is not before t: 1 / (kDeathMax - t + 1).

@@ -50,7 +50,8 @@ namespace {
 
 void check_options(const WorldOptions& o) {
   const PhysicsSettings& p = o.physics;
-  if (o.relocation.every_episodes < 0) throw std::invalid_argument("relocation interval must not be negative");
+  if (o.relocation.every_episodes < 0)
+    throw std::invalid_argument("relocation interval must not be negative");
   if (!(o.relocation.fraction > 0.0 && o.relocation.fraction <= 1.0))
     throw std::invalid_argument("relocation fraction must be in (0, 1]");
   if (p.ticks_per_action < 1 || p.ticks_per_action > kMaxTicksPerAction)
@@ -75,7 +76,8 @@ std::unique_ptr<World> make_world(const WorldOptions& options) {
     throw std::invalid_argument(fmt::format("invalid layout: {}", problem));
   auto world = definition.make(options, std::move(layout));
   if (const int states = world->spec().state_count; states > kMaxStates)
-    throw std::invalid_argument(fmt::format("the layout has {} states; a world has at most {}", states, kMaxStates));
+    throw std::invalid_argument(
+        fmt::format("the layout has {} states; a world has at most {}", states, kMaxStates));
   return world;
 }
 

@@ -8,5 +8,6 @@ int main() {
   const auto world = rpb::make_world({.name = "dst", .backend = rpb::Backend::kBullet});
   world->reset(0);
   const rpb::StepResult step = world->step(rpb::kEast);
-  std::cout << "reward " << step.reward[0] << " " << step.reward[1] << " terminated " << step.terminated << "\n";
+  std::cout << "reward " << step.reward[0] << " " << step.reward[1] << " terminated " << step.terminated
+            << "\n";
 }

@@ -21,17 +21,17 @@ struct UnitRecord {
   std::string experiment, world, condition;
   int run = 0;
   std::uint64_t seed = 0;
-  ExperimentPlan plan;                  ///< The settings of the plan it ran under (plan_settings).
-  std::string algorithm;                ///< Algorithm name.
-  std::string init;                     ///< Initial values (initial_values_name).
-  std::string state;                    ///< State encoding name.
-  double rpb_phi = 0;                   ///< RPB's threshold (RPB only).
-  std::string rpb_distance;             ///< RPB's distance (RPB only; empty otherwise).
-  std::string rpb_robustness;           ///< RPB's robustness metric (RPB only).
+  ExperimentPlan plan;                           ///< The settings of the plan it ran under (plan_settings).
+  std::string algorithm;                         ///< Algorithm name.
+  std::string init;                              ///< Initial values (initial_values_name).
+  std::string state;                             ///< State encoding name.
+  double rpb_phi = 0;                            ///< RPB's threshold (RPB only).
+  std::string rpb_distance;                      ///< RPB's distance (RPB only; empty otherwise).
+  std::string rpb_robustness;                    ///< RPB's robustness metric (RPB only).
   std::vector<std::vector<double>> preferences;  ///< The schedule the run followed.
   std::vector<double> gamma_c, gamma_l, loss, median;
   std::vector<double> greedy_start, greedy_end, greedy_loss;
-  std::vector<int> bootstrapped;        ///< Per change: 1 where the learner bootstrapped.
+  std::vector<int> bootstrapped;  ///< Per change: 1 where the learner bootstrapped.
   std::optional<Quality> quality;
 
   double mean_loss() const;         ///< Mean of `loss` (0 without changes).

@@ -78,13 +78,14 @@ struct OfflineConfig {
   /// `ols_weight_floor` (w' = (1 - M f) w + f), so that no objective is ever ignored outright
   /// (docs/algorithms.md); 0 asks at the corner weights themselves.
   double ols_weight_floor = 0.01;
-  int tlo_thresholds = 6;           ///< Thresholds of TLO's offline phase.
+  int tlo_thresholds = 6;  ///< Thresholds of TLO's offline phase.
 };
 
 /// Parameters of RFPB (rfpb.h).
 struct RfpbConfig {
-  int regions = 5;          ///< Fuzzy regions along each objective's weight (>= 2).
-  double membership = 0.5;  ///< A preference belongs to the regions where its membership is at least this, in (0, 1].
+  int regions = 5;  ///< Fuzzy regions along each objective's weight (>= 2).
+  double membership =
+      0.5;  ///< A preference belongs to the regions where its membership is at least this, in (0, 1].
   Robustness robustness = Robustness::kStability;
 };
 
@@ -127,14 +128,15 @@ std::unique_ptr<Learner> make_learner(Algorithm algorithm, const WorldSpec& spec
 /// the previous preference's regions whose blend holds another region's (or an older) policy;
 /// over both outcomes of every robustness comparison, which the schedule alone does not decide.
 /// -1 for the algorithms that never bootstrap (SQ-L, and OLS and TLO, which select instead).
-int bootstrapping_changes(Algorithm algorithm, const LearnerConfig& config, const std::vector<Vector>& schedule);
+int bootstrapping_changes(Algorithm algorithm, const LearnerConfig& config,
+                          const std::vector<Vector>& schedule);
 
 /// Throws std::invalid_argument when `kind` is regret and `rpb` has no optimal-return oracle.
 void check_regret_oracle(Robustness kind, const RpbConfig& rpb);
 
 /// The robustness of a policy whose last episodes under `w` returned `recent` (RPB, RFPB).
-double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w, const WorldSpec& spec,
-                         const RpbConfig& rpb, const Layout* layout);
+double policy_robustness(Robustness kind, std::span<const double> recent, const Vector& w,
+                         const WorldSpec& spec, const RpbConfig& rpb, const Layout* layout);
 
 /// The store-or-replace step of RPB (Algorithm 2, lines 3-8) on a coverage set: `candidate` is
 /// the policy of the region just left. Returns the index it was stored at, or -1 if not stored.

@@ -27,20 +27,24 @@ namespace rpb {
 int stone_action(const SteppingStone& stone, int state, Rng& rng);
 
 /// Mean discounted return per objective of `episodes` episodes of `act` (state, rng) -> action.
-Vector evaluate_policy(World& world, const std::function<int(int, Rng&)>& act, double gamma, int episodes, Rng& rng);
+Vector evaluate_policy(World& world, const std::function<int(int, Rng&)>& act, double gamma, int episodes,
+                       Rng& rng);
 
 /// Trains by calling `learn()` in blocks until `evaluate()` (a value vector, summarised by
 /// `score`) converges; returns the last evaluation.
 Vector train_until_converged(const ConvergenceConfig& config, const std::function<void()>& learn,
-                             const std::function<Vector()>& evaluate, const std::function<double(const Vector&)>& score);
+                             const std::function<Vector()>& evaluate,
+                             const std::function<double(const Vector&)>& score);
 
 /// `w` moved into the simplex so that every entry is at least `floor`: (1 - M floor) w + floor.
 Vector interior_weight(const Vector& w, double floor);
 
 /// OLS over SQ-L; `init_seed` seeds its random initial values.
-std::unique_ptr<Learner> make_ols_learner(const WorldSpec& spec, const LearnerConfig& config, std::uint64_t init_seed);
+std::unique_ptr<Learner> make_ols_learner(const WorldSpec& spec, const LearnerConfig& config,
+                                          std::uint64_t init_seed);
 
 /// TLO over a set of thresholds; `init_seed` seeds its random initial values.
-std::unique_ptr<Learner> make_tlo_learner(const WorldSpec& spec, const LearnerConfig& config, std::uint64_t init_seed);
+std::unique_ptr<Learner> make_tlo_learner(const WorldSpec& spec, const LearnerConfig& config,
+                                          std::uint64_t init_seed);
 
 }  // namespace rpb

@@ -38,7 +38,8 @@ std::vector<Vector> corner_weights(const std::vector<Vector>& values, int object
 /// The optimistic value at `w` given the best scalarized values found at visited weights:
 /// max { w . v : visited[k] . v <= found[k] for every k }. The visited weights must include every
 /// extremum weight (so that the maximum is bounded).
-double optimistic_value(const Vector& w, const std::vector<Vector>& visited, const std::vector<double>& found);
+double optimistic_value(const Vector& w, const std::vector<Vector>& visited,
+                        const std::vector<double>& found);
 
 /// The upper envelope max_{v in values} w . v (minus infinity for an empty set).
 double envelope(const std::vector<Vector>& values, const Vector& w);
@@ -53,13 +54,14 @@ struct OlsPoint {
 
 /// Parameters of OLS.
 struct OlsConfig {
-  double epsilon = 1e-6;   ///< Improvements and priorities at most this are ignored.
+  double epsilon = 1e-6;     ///< Improvements and priorities at most this are ignored.
   int max_iterations = 200;  ///< Solver calls at most.
 };
 
 /// Runs OLS with `solve(w)` returning {value vector, policy} for weight w.
 template <class Policy>
-std::vector<OlsPoint<Policy>> ols(int objectives, const std::function<std::pair<Vector, Policy>(const Vector&)>& solve,
+std::vector<OlsPoint<Policy>> ols(int objectives,
+                                  const std::function<std::pair<Vector, Policy>(const Vector&)>& solve,
                                   const OlsConfig& config = {}) {
   std::vector<OlsPoint<Policy>> set;
   std::vector<Vector> values, visited;
@@ -85,7 +87,8 @@ std::vector<OlsPoint<Policy>> ols(int objectives, const std::function<std::pair<
     }
     // The candidates: corner weights of the new envelope not yet visited, by optimistic priority.
     const bool extrema_done = static_cast<int>(visited.size()) >= objectives;
-    queue.erase(std::remove_if(queue.begin(), queue.end(), [](const auto& q) { return q.second < 1e299; }), queue.end());
+    queue.erase(std::remove_if(queue.begin(), queue.end(), [](const auto& q) { return q.second < 1e299; }),
+                queue.end());
     if (!extrema_done) continue;
     for (const Vector& c : corner_weights(values, objectives)) {
       bool seen = false;

@@ -16,7 +16,8 @@ namespace rpb {
 /// i per thread pick. The first exception stops the tasks not yet started and is rethrown once
 /// every thread has finished. `tick`, when set, runs on the calling thread every `period` while
 /// tasks run, and once at the end.
-void parallel_for(int count, int jobs, const std::function<void(int)>& task, const std::function<void()>& tick = {},
+void parallel_for(int count, int jobs, const std::function<void(int)>& task,
+                  const std::function<void()>& tick = {},
                   std::chrono::milliseconds period = std::chrono::milliseconds(500));
 
 /// Worker threads kept for many short batches. Starting threads costs tens of microseconds, as

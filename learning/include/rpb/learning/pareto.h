@@ -22,9 +22,9 @@ inline constexpr double kExactCcsTolerance = 1e-9;
 
 /// One point of a convex coverage set with the weights it is optimal for.
 struct CcsPoint {
-  Vector value;        ///< Expected discounted return per objective.
-  Vector weight_from;  ///< Of `corners`, the one with the smallest first-objective weight.
-  Vector weight_to;    ///< ... and the one with the largest (with two objectives: its range).
+  Vector value;                 ///< Expected discounted return per objective.
+  Vector weight_from;           ///< Of `corners`, the one with the smallest first-objective weight.
+  Vector weight_to;             ///< ... and the one with the largest (with two objectives: its range).
   std::vector<Vector> corners;  ///< The corner weights of the CCS's envelope at which it is optimal.
 };
 

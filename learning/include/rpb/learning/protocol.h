@@ -27,13 +27,13 @@ namespace rpb {
 
 /// The named random streams of a run: stream k is seeded with derive_seed(run seed, k).
 enum Stream : std::uint64_t {
-  kWorldStream = 0,    ///< The world (layouts, starts, outcomes), at the run's first reset.
-  kLearnerStream = 1,  ///< The learner's exploration and tie-breaking.
-  kOfflineStream = 2,  ///< OLS's and TLO's offline phase.
-  kQualityStream = 3,  ///< The coverage-set quality evaluation.
-  kInitStream = 4,     ///< Random initial values of the learner's tables.
-  kEvalStream = 5,     ///< Greedy evaluations: derive_seed(derive_seed(seed, 5), 2 p + end).
-  kScheduleStream = 6, ///< A run's own random preference schedule (experiments that draw one per run).
+  kWorldStream = 0,     ///< The world (layouts, starts, outcomes), at the run's first reset.
+  kLearnerStream = 1,   ///< The learner's exploration and tie-breaking.
+  kOfflineStream = 2,   ///< OLS's and TLO's offline phase.
+  kQualityStream = 3,   ///< The coverage-set quality evaluation.
+  kInitStream = 4,      ///< Random initial values of the learner's tables.
+  kEvalStream = 5,      ///< Greedy evaluations: derive_seed(derive_seed(seed, 5), 2 p + end).
+  kScheduleStream = 6,  ///< A run's own random preference schedule (experiments that draw one per run).
 };
 
 /// The window the protocol uses when RunConfig::window is 0: min(50, episodes per preference).
@@ -47,12 +47,12 @@ struct RunConfig {
   RpbConfig rpb;
   OfflineConfig offline;
   RfpbConfig rfpb;
-  std::vector<Vector> preferences;   ///< The schedule, in order.
+  std::vector<Vector> preferences;  ///< The schedule, in order.
   int episodes_per_preference = 800;
-  int window = 0;                    ///< Episodes averaged for Gamma_c and Gamma_l; 0: kDefaultWindow or fewer.
-  int eval_episodes = 10;            ///< Greedy evaluation episodes at each block's start and end; 0: none.
-  bool quality = true;               ///< Measure coverage-set quality against the exact CCS.
-  int quality_episodes = 10;         ///< Evaluation episodes per stored policy.
+  int window = 0;             ///< Episodes averaged for Gamma_c and Gamma_l; 0: kDefaultWindow or fewer.
+  int eval_episodes = 10;     ///< Greedy evaluation episodes at each block's start and end; 0: none.
+  bool quality = true;        ///< Measure coverage-set quality against the exact CCS.
+  int quality_episodes = 10;  ///< Evaluation episodes per stored policy.
   std::optional<Vector> hypervolume_reference;  ///< Default: the world's return_min.
 };
 
@@ -80,7 +80,7 @@ std::string run_config_problem(const RunConfig& config, const WorldSpec& spec);
 
 /// One learning episode of a run.
 struct EpisodeRecord {
-  int preference = 0;     ///< Index into the schedule.
+  int preference = 0;  ///< Index into the schedule.
   int steps = 0;
   bool terminated = false;
   double scalarized = 0;  ///< w . returns under the current preference.
@@ -91,15 +91,15 @@ struct EpisodeRecord {
 struct RunResult {
   std::uint64_t seed = 0;
   std::vector<EpisodeRecord> episodes;
-  std::vector<double> gamma_c;  ///< Per preference.
-  std::vector<double> gamma_l;  ///< Per preference.
-  std::vector<double> loss;     ///< Per change k = 1 .. P-1: gamma_c[k-1] - gamma_l[k].
+  std::vector<double> gamma_c;       ///< Per preference.
+  std::vector<double> gamma_l;       ///< Per preference.
+  std::vector<double> loss;          ///< Per change k = 1 .. P-1: gamma_c[k-1] - gamma_l[k].
   std::vector<double> greedy_end;    ///< Per preference: greedy evaluation after its block (empty: none).
   std::vector<double> greedy_start;  ///< Per preference: greedy evaluation before its block.
   std::vector<double> greedy_loss;   ///< Per change k: greedy_end[k-1] - greedy_start[k].
   std::vector<int> bootstrapped;     ///< Per change k: 1 when the learner bootstrapped there.
-  CoverageSet coverage;         ///< RPB's coverage set, or SQ-L's final policy.
-  std::optional<Quality> quality;  ///< For algorithms that learn a coverage set.
+  CoverageSet coverage;              ///< RPB's coverage set, or SQ-L's final policy.
+  std::optional<Quality> quality;    ///< For algorithms that learn a coverage set.
 };
 
 /// Runs one run from `seed`.
@@ -138,10 +138,10 @@ Stat stat(const std::vector<double>& values);
 
 /// The run set's figures over runs.
 struct Summary {
-  std::vector<Stat> gamma_c;  ///< Per preference, over runs.
-  std::vector<Stat> gamma_l;  ///< Per preference, over runs.
-  std::vector<Stat> loss;     ///< Per change, over runs.
-  Stat mean_loss;             ///< Over runs, of each run's mean loss over its changes.
+  std::vector<Stat> gamma_c;       ///< Per preference, over runs.
+  std::vector<Stat> gamma_l;       ///< Per preference, over runs.
+  std::vector<Stat> loss;          ///< Per change, over runs.
+  Stat mean_loss;                  ///< Over runs, of each run's mean loss over its changes.
   std::vector<Stat> greedy_end;    ///< Per preference, over runs (empty without greedy evaluation).
   std::vector<Stat> greedy_start;  ///< Per preference, over runs.
   std::vector<Stat> greedy_loss;   ///< Per change, over runs.

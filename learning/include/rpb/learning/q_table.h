@@ -19,11 +19,11 @@ struct QTable {
   int states = 0;
   int actions = 0;
   int objectives = 0;
-  double init_scalar = 0.0;          ///< Initial Q(s, a) of every entry.
-  Vector init_vector;                ///< Initial Qv(s, a) of every entry.
-  std::vector<double> q;             ///< states * actions scalarized values.
-  std::vector<double> qv;            ///< states * actions * objectives value vectors.
-  std::vector<std::uint8_t> visited; ///< Per state: 1 once a row was updated.
+  double init_scalar = 0.0;           ///< Initial Q(s, a) of every entry.
+  Vector init_vector;                 ///< Initial Qv(s, a) of every entry.
+  std::vector<double> q;              ///< states * actions scalarized values.
+  std::vector<double> qv;             ///< states * actions * objectives value vectors.
+  std::vector<std::uint8_t> visited;  ///< Per state: 1 once a row was updated.
 
   /// A table whose every entry starts at `vector` (per objective) and `w . vector` (scalarized).
   static QTable filled(const WorldSpec& spec, const Vector& w, const Vector& vector);
@@ -31,7 +31,9 @@ struct QTable {
   double& at(int s, int a) { return q[static_cast<std::size_t>(s * actions + a)]; }
   double at(int s, int a) const { return q[static_cast<std::size_t>(s * actions + a)]; }
   double* vec(int s, int a) { return &qv[static_cast<std::size_t>((s * actions + a) * objectives)]; }
-  const double* vec(int s, int a) const { return &qv[static_cast<std::size_t>((s * actions + a) * objectives)]; }
+  const double* vec(int s, int a) const {
+    return &qv[static_cast<std::size_t>((s * actions + a) * objectives)];
+  }
 
   /// The greedy action in state `s`; ties are broken uniformly at random with `rng`.
   int greedy(int s, Rng& rng) const;

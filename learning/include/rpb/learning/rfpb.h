@@ -45,6 +45,7 @@ int rfpb_home_region(const Vector& w, const std::vector<Vector>& centres, int re
 int rfpb_handovers(const RfpbConfig& config, const std::vector<Vector>& schedule);
 
 /// RFPB; `init_seed` seeds its random initial values.
-std::unique_ptr<Learner> make_rfpb_learner(const WorldSpec& spec, const LearnerConfig& config, std::uint64_t init_seed);
+std::unique_ptr<Learner> make_rfpb_learner(const WorldSpec& spec, const LearnerConfig& config,
+                                           std::uint64_t init_seed);
 
 }  // namespace rpb

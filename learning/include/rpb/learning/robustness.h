@@ -30,9 +30,9 @@ inline constexpr int kEntropyBins = 50;
 
 /// What a robustness metric needs besides the returns.
 struct RobustnessInputs {
-  double return_min = 0.0;                ///< Scalarized lower bound of an episode's return.
-  double return_max = 0.0;                ///< Scalarized upper bound of an episode's return.
-  std::optional<double> optimal_return;   ///< Mean return of the optimal policy (regret only).
+  double return_min = 0.0;               ///< Scalarized lower bound of an episode's return.
+  double return_max = 0.0;               ///< Scalarized upper bound of an episode's return.
+  std::optional<double> optimal_return;  ///< Mean return of the optimal policy (regret only).
 };
 
 /// The robustness of a policy whose episodes returned `returns` (at least one).

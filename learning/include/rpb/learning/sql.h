@@ -35,8 +35,8 @@ enum class InitKind : std::uint8_t {
 /// The initial values of SQ-L's tables (Q = w . Qv for every choice).
 struct InitialValues {
   InitKind kind = InitKind::kOptimistic;
-  double low = 0.0;   ///< Random: lower bound of each per-objective entry.
-  double high = 1.0;  ///< Random: upper bound (exclusive) of each per-objective entry.
+  double low = 0.0;     ///< Random: lower bound of each per-objective entry.
+  double high = 1.0;    ///< Random: upper bound (exclusive) of each per-objective entry.
   bool bounds = false;  ///< Random: use each objective's [return_min, return_max) instead of [low, high).
   bool operator==(const InitialValues&) const = default;
 };
@@ -67,8 +67,8 @@ std::string sql_config_problem(const SqlConfig& config);
 
 /// What one episode produced.
 struct Episode {
-  Vector returns;        ///< Undiscounted return per objective.
-  double scalarized = 0; ///< w . returns.
+  Vector returns;         ///< Undiscounted return per objective.
+  double scalarized = 0;  ///< w . returns.
   int steps = 0;
   bool terminated = false;
 };
@@ -82,7 +82,8 @@ QTable initial_table(const WorldSpec& spec, const Vector& w);
 
 /// Runs one learning episode of SQ-L under preference `w` from `start`, the state the caller's
 /// reset of `world` returned, updating `table`.
-Episode learn_episode(World& world, int start, QTable& table, const Vector& w, const SqlConfig& config, Rng& rng);
+Episode learn_episode(World& world, int start, QTable& table, const Vector& w, const SqlConfig& config,
+                      Rng& rng);
 
 /// Runs one episode of the greedy policy of `table` from `start` without learning (epsilon 0).
 Episode greedy_episode(World& world, int start, const QTable& table, const Vector& w, Rng& rng);

@@ -33,8 +33,8 @@ struct VideoSettings {
   int width = 640;
   int height = 480;
   double fps = 30;
-  std::string out;         ///< .mp4 (H.264, MJPG/.avi fallback) or .avi.
-  std::string frames_dir;  ///< When set, every frame is also written there as a PNG.
+  std::string out;            ///< .mp4 (H.264, MJPG/.avi fallback) or .avi.
+  std::string frames_dir;     ///< When set, every frame is also written there as a PNG.
   double hold_seconds = 0.5;  ///< How long the last moment of each episode is shown.
 };
 

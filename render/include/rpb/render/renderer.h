@@ -19,7 +19,9 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgb;  ///< width * height * 3 bytes.
-  const std::uint8_t* pixel(int x, int y) const { return &rgb[static_cast<std::size_t>((y * width + x) * 3)]; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return &rgb[static_cast<std::size_t>((y * width + x) * 3)];
+  }
 };
 
 /// A rendering failure: no GL context, a shader that will not compile.

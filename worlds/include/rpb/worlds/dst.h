@@ -34,7 +34,8 @@ struct DstRules {
   /// The transition of one action.
   template <class Chance>
   static Outcome step(const Model& m, State&, const Move& move, std::int64_t, Chance&) {
-    Outcome out{.reward = Vector{{-1.0, 0.0}}, .state = move.cell, .events = move.blocked() ? kEventBump : 0u};
+    Outcome out{
+        .reward = Vector{{-1.0, 0.0}}, .state = move.cell, .events = move.blocked() ? kEventBump : 0u};
     if (const std::uint64_t hit = move.touched & m.treasures) {
       out.reward[1] = m.values[static_cast<std::size_t>(std::countr_zero(hit))];
       out.terminated = true;

@@ -17,7 +17,16 @@ namespace rpb {
 
 /// The kinds of bodies a scene snapshot holds: the item kinds, and the structure around them.
 enum class BodyKind : std::uint8_t {
-  kWall, kObstacle, kFire, kVictim, kTreasure, kGold, kGem, kEnemy, kHome, kAgent
+  kWall,
+  kObstacle,
+  kFire,
+  kVictim,
+  kTreasure,
+  kGold,
+  kGem,
+  kEnemy,
+  kHome,
+  kAgent
 };
 
 /// The state of a body that changes during an episode.
@@ -50,13 +59,13 @@ struct Look {
 /// One kind of object a map can hold.
 struct KindInfo {
   ItemKind kind;
-  char symbol;            ///< Its character in map files.
-  std::string_view name;    ///< Its name in messages and docs.
-  std::string_view plural;  ///< Its name's plural.
-  bool goal;              ///< The agent must be able to reach it (a map check).
-  bool may_patrol;        ///< It may follow a patrol path.
-  bool has_value;         ///< It carries a value (`value=V` in maps), shown as a label.
-  BodyKind body;          ///< The body it becomes in a scene.
+  char symbol;                               ///< Its character in map files.
+  std::string_view name;                     ///< Its name in messages and docs.
+  std::string_view plural;                   ///< Its name's plural.
+  bool goal;                                 ///< The agent must be able to reach it (a map check).
+  bool may_patrol;                           ///< It may follow a patrol path.
+  bool has_value;                            ///< It carries a value (`value=V` in maps), shown as a label.
+  BodyKind body;                             ///< The body it becomes in a scene.
   std::array<Look, kBodyStatusCount> looks;  ///< Its look in each status.
   std::optional<Look> zone;                  ///< A flat zone drawn under it (an enemy's).
 };

@@ -20,10 +20,10 @@ enum class ItemKind : std::uint8_t { kFire, kVictim, kTreasure, kGold, kGem, kEn
 /// One object of a layout.
 struct Item {
   ItemKind kind = ItemKind::kFire;
-  int cell = 0;             ///< Cell at time 0 (the first cell of `path` when it moves).
-  double value = 0.0;       ///< Treasure value (Deep Sea Treasure); unused by other kinds.
-  std::vector<int> path;    ///< Patrol path of adjacent cells, starting at `cell`; empty if fixed.
-  int period = 2;           ///< Actions spent per cell of the path (>= 1).
+  int cell = 0;           ///< Cell at time 0 (the first cell of `path` when it moves).
+  double value = 0.0;     ///< Treasure value (Deep Sea Treasure); unused by other kinds.
+  std::vector<int> path;  ///< Patrol path of adjacent cells, starting at `cell`; empty if fixed.
+  int period = 2;         ///< Actions spent per cell of the path (>= 1).
   bool moves() const { return path.size() > 1; }
   bool operator==(const Item&) const = default;
 };

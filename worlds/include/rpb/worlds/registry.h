@@ -28,9 +28,9 @@ enum class RelocationPolicy : std::uint8_t {
 
 /// How a world's scene looks beyond its objects' own looks (kinds.h).
 struct WorldLook {
-  Rgb ground{0.86f, 0.83f, 0.74f};      ///< The floor.
-  Rgb grid_lines{0.62f, 0.59f, 0.52f};  ///< Lines between cells.
-  Rgb walls{0.45f, 0.45f, 0.50f};       ///< The outer wall.
+  Rgb ground{0.86f, 0.83f, 0.74f};        ///< The floor.
+  Rgb grid_lines{0.62f, 0.59f, 0.52f};    ///< Lines between cells.
+  Rgb walls{0.45f, 0.45f, 0.50f};         ///< The outer wall.
   BodyKind solids = BodyKind::kObstacle;  ///< The body a solid cell becomes (kWall: drawn like the walls).
   bool home_pad = false;                  ///< Draw a pad on the start cell (a home).
 };
@@ -47,11 +47,11 @@ struct WorldDefinition {
   /// (size, start, objects on free cells, reachable goals, paths) come first.
   std::function<std::string(const Layout&)> check;
   RelocationPolicy relocation = RelocationPolicy::kAnywhere;
-  bool random_start = false;            ///< Draw the agent's start per run (unless --fixed-start).
+  bool random_start = false;  ///< Draw the agent's start per run (unless --fixed-start).
   WorldLook look;
-  double default_gamma = 1.0;           ///< The discount rpb uses unless told otherwise.
-  double paper_phi = 0.15;              ///< The paper's RPB threshold for the world (Euclidean units).
-  bool paper_programme = false;         ///< One of the paper's three tasks (`--world all`).
+  double default_gamma = 1.0;                 ///< The discount rpb uses unless told otherwise.
+  double paper_phi = 0.15;                    ///< The paper's RPB threshold for the world (Euclidean units).
+  bool paper_programme = false;               ///< One of the paper's three tasks (`--world all`).
   std::vector<std::vector<double>> schedule;  ///< The default preference schedule (`--prefs paper`).
   /// Builds a world on a backend from a checked layout.
   std::function<std::unique_ptr<World>(const WorldOptions&, Layout)> make;

@@ -21,7 +21,7 @@ namespace rpb {
 /// What Resource Gathering's two rule sets (rg, rg3) read from a layout.
 struct ResourceLayout {
   std::uint64_t enemies = 0;
-  int gold = -1, gem = -1;            ///< Item indices, -1 when absent.
+  int gold = -1, gem = -1;  ///< Item indices, -1 when absent.
   int gold_cell = -1, gem_cell = -1;
   int home = 0;
 
@@ -91,14 +91,17 @@ struct RgRules {
   /// Planning states: what is carried.
   static int plan_states(const Model&) { return 4; }
   static int plan_index(const Model&, const State& s) { return (s.gold ? 2 : 0) | (s.gem ? 1 : 0); }
-  static State plan_state(const Model&, int index) { return {.gold = (index & 2) != 0, .gem = (index & 1) != 0}; }
+  static State plan_state(const Model&, int index) {
+    return {.gold = (index & 2) != 0, .gem = (index & 1) != 0};
+  }
   static int plan_start(const Model&) { return 0; }
   static double plan_branching(const Model&) { return 2; }  // attacked or not
 
  private:
   static int encode(const Model& m, const State& s, int cell, bool enemy) {
     const ResourceLayout& r = m.resources;
-    if (!m.markov) return cell * 8 + (cell == r.gold_cell ? 4 : 0) + (cell == r.gem_cell ? 2 : 0) + (enemy ? 1 : 0);
+    if (!m.markov)
+      return cell * 8 + (cell == r.gold_cell ? 4 : 0) + (cell == r.gem_cell ? 2 : 0) + (enemy ? 1 : 0);
     return cell * 32 + (cell == r.gold_cell ? 16 : 0) + (cell == r.gem_cell ? 8 : 0) + (enemy ? 4 : 0) +
            (s.gold ? 2 : 0) + (s.gem ? 1 : 0);
   }

@@ -28,7 +28,9 @@ struct Rg3Rules {
     bool gold = false, gem = false;  ///< Carried.
   };
 
-  static Model model(const Layout& layout, StateEncoding) { return {.resources = ResourceLayout::of(layout)}; }
+  static Model model(const Layout& layout, StateEncoding) {
+    return {.resources = ResourceLayout::of(layout)};
+  }
   static WorldSpec spec(const Model& model, const Layout& layout);
   static State begin(const Model&, Rng&) { return {}; }
   static int start_state(const Model&, const State& s, int cell) { return encode(s, cell); }
@@ -58,7 +60,9 @@ struct Rg3Rules {
 
   static int plan_states(const Model&) { return 4; }
   static int plan_index(const Model&, const State& s) { return (s.gold ? 2 : 0) | (s.gem ? 1 : 0); }
-  static State plan_state(const Model&, int index) { return {.gold = (index & 2) != 0, .gem = (index & 1) != 0}; }
+  static State plan_state(const Model&, int index) {
+    return {.gold = (index & 2) != 0, .gem = (index & 1) != 0};
+  }
   static int plan_start(const Model&) { return 0; }
   static double plan_branching(const Model&) { return 2; }  // attacked or not
 

@@ -21,19 +21,19 @@ namespace rpb {
 
 /// What the agent's motion did during one action.
 struct Move {
-  int from = 0;                ///< Cell at the start of the action.
-  int cell = 0;                ///< Cell at the end of the action.
-  std::uint64_t touched = 0;   ///< Bit i set when item i was touched (see docs/worlds.md).
+  int from = 0;               ///< Cell at the start of the action.
+  int cell = 0;               ///< Cell at the end of the action.
+  std::uint64_t touched = 0;  ///< Bit i set when item i was touched (see docs/worlds.md).
   bool blocked() const { return cell == from; }
 };
 
 /// What the rules make of a Move.
 struct Outcome {
-  Vector reward;            ///< Reward vector in the world's objective order.
-  bool terminated = false;  ///< The task reached a terminal state.
-  int state = 0;            ///< The discrete state after the action.
-  int teleport = -1;        ///< A cell the agent is sent to at rest (-1: stays where it is).
-  std::uint32_t events = 0; ///< What happened (Event bits, world.h).
+  Vector reward;             ///< Reward vector in the world's objective order.
+  bool terminated = false;   ///< The task reached a terminal state.
+  int state = 0;             ///< The discrete state after the action.
+  int teleport = -1;         ///< A cell the agent is sent to at rest (-1: stays where it is).
+  std::uint32_t events = 0;  ///< What happened (Event bits, world.h).
 };
 
 /// The random outcomes of a world, drawn from its seeded generator (the planner's counterpart

@@ -39,8 +39,8 @@ struct SarRules {
 
   /// The episode so far.
   struct State {
-    unsigned waiting = 0;  ///< Bit v: victim v still alive and not rescued.
-    unsigned rescued = 0;  ///< Bit v: victim v rescued.
+    unsigned waiting = 0;                  ///< Bit v: victim v still alive and not rescued.
+    unsigned rescued = 0;                  ///< Bit v: victim v rescued.
     std::array<int, kMaxVictims> death{};  ///< Per victim, its death time in actions.
   };
 
@@ -91,7 +91,9 @@ struct SarRules {
   static State plan_state(const Model&, int index) { return {.waiting = static_cast<unsigned>(index)}; }
   static int plan_start(const Model& model) { return plan_states(model) - 1; }
   /// Deaths give 3^V outcomes over the 2^V victim sets: 1.5^V per action on average.
-  static double plan_branching(const Model& model) { return std::pow(1.5, static_cast<double>(model.victims.size())); }
+  static double plan_branching(const Model& model) {
+    return std::pow(1.5, static_cast<double>(model.victims.size()));
+  }
 
  private:
   static int encode(const Model& m, const State& s, int cell, bool fire, bool bumped, bool rescued) {

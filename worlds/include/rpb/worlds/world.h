@@ -54,11 +54,11 @@ enum Event : std::uint32_t {
 
 /// What one action did.
 struct StepResult {
-  int state = 0;            ///< The discrete state after the action.
-  Vector reward;            ///< Reward vector, one entry per objective.
-  bool terminated = false;  ///< The episode reached a terminal state of the task.
-  bool truncated = false;   ///< The episode hit the step limit without terminating.
-  std::uint32_t events = 0; ///< What happened (Event bits).
+  int state = 0;             ///< The discrete state after the action.
+  Vector reward;             ///< Reward vector, one entry per objective.
+  bool terminated = false;   ///< The episode reached a terminal state of the task.
+  bool truncated = false;    ///< The episode hit the step limit without terminating.
+  std::uint32_t events = 0;  ///< What happened (Event bits).
 };
 
 /// Constant facts about a world.
@@ -81,9 +81,9 @@ struct Body {
   BodyStatus status = BodyStatus::kPresent;
   double x = 0.0, y = 0.0, z = 0.0;
   double size_x = 1.0, size_y = 1.0, size_z = 1.0;
-  double value = 0.0;  ///< Treasure value; 0 for other kinds.
-  bool moving = false; ///< Whether the body moves during an episode.
-  int item = -1;       ///< The layout item it is (index into Layout::items); -1 for walls, solids, home, agent.
+  double value = 0.0;   ///< Treasure value; 0 for other kinds.
+  bool moving = false;  ///< Whether the body moves during an episode.
+  int item = -1;  ///< The layout item it is (index into Layout::items); -1 for walls, solids, home, agent.
   bool operator==(const Body&) const = default;
 };
 
@@ -135,12 +135,12 @@ enum class Backend : std::uint8_t {
 
 /// Physical parameters of the Bullet backend (docs/worlds.md explains each choice).
 struct PhysicsSettings {
-  int ticks_per_action = 4;           ///< Fixed physics ticks per action.
-  double action_seconds = 0.25;       ///< Simulated duration of one action, seconds.
-  double agent_radius = 0.3;          ///< Agent sphere radius, metres.
-  double agent_mass = 1.0;            ///< Agent mass, kilograms.
-  double sensor_radius = 0.35;        ///< Radius of hazard and object overlap volumes, metres.
-  double max_speed_factor = 1.25;     ///< Speed cap of the controller, times 1 m / action_seconds.
+  int ticks_per_action = 4;        ///< Fixed physics ticks per action.
+  double action_seconds = 0.25;    ///< Simulated duration of one action, seconds.
+  double agent_radius = 0.3;       ///< Agent sphere radius, metres.
+  double agent_mass = 1.0;         ///< Agent mass, kilograms.
+  double sensor_radius = 0.35;     ///< Radius of hazard and object overlap volumes, metres.
+  double max_speed_factor = 1.25;  ///< Speed cap of the controller, times 1 m / action_seconds.
 };
 
 /// How the discrete state is encoded (docs/worlds.md, "State encodings").
@@ -163,14 +163,14 @@ struct Relocation {
 
 /// How to build a world.
 struct WorldOptions {
-  std::string name;                  ///< A registered world's name (registry.h); empty: default_world().
+  std::string name;  ///< A registered world's name (registry.h); empty: default_world().
   Backend backend = Backend::kBullet;
-  std::optional<Layout> layout;      ///< A custom layout; the canonical map when empty.
-  bool random_layout = false;        ///< Draw a fresh layout from each seeded reset.
-  bool fixed_start = false;          ///< Keep the map's start (sar draws one per run otherwise).
+  std::optional<Layout> layout;                  ///< A custom layout; the canonical map when empty.
+  bool random_layout = false;                    ///< Draw a fresh layout from each seeded reset.
+  bool fixed_start = false;                      ///< Keep the map's start (sar draws one per run otherwise).
   StateEncoding state = StateEncoding::kMarkov;  ///< What the discrete state holds.
-  Relocation relocation;             ///< Non-stationary relocation; off by default.
-  PhysicsSettings physics;           ///< Used by the Bullet backend.
+  Relocation relocation;                         ///< Non-stationary relocation; off by default.
+  PhysicsSettings physics;                       ///< Used by the Bullet backend.
 };
 
 /// The names of the registered worlds, in the order `rpb worlds` lists them.
