@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages rpb needs to build, test and render (Debian 12, as root);
-# `--fuzz` adds clang's libFuzzer for scripts/fuzz.sh.
+# `--fuzz` adds clang's libFuzzer for scripts/fuzz.sh, `--lint` clang-format and clang-tidy for
+# scripts/lint.sh.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -11,6 +12,7 @@ packages=(
   pybind11-dev python3-dev python3-pytest python3-pandas
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev); fi
+if [ "${1:-}" = "--lint" ]; then packages+=(clang-format-14 clang-tidy-14); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,8 +6,8 @@ MO-Gymnasium's vector reward: ``reset(seed=None, options=None) -> (obs, info)``,
 vector in objective order, ``observation_space`` (``Discrete`` of the world's state count),
 ``action_space`` (``Discrete(4)``: east, west, north, south), ``reward_space`` (a ``Box`` from the
 world's per-action reward bounds), ``reward_dim``, ``render()`` (an OSMesa frame, height x width
-x 3 uint8, with ``render_mode="rgb_array"``) and ``pareto_front(gamma)`` (the exact convex
-coverage set, by planning over the world's own rules).
+x 3 uint8, with ``render_mode="rgb_array"``), ``pareto_front(gamma)`` (the exact Pareto front)
+and ``convex_coverage_set(gamma)``, both by planning over the world's own rules.
 
 Seeding follows Gymnasium: ``reset(seed=s)`` restarts the world's run from seed ``s`` (its
 generator, layout and start); ``reset()`` begins the next episode of the same run, continuing its
@@ -148,13 +148,22 @@ class WorldEnv(_Base):
         super().close()
 
     def pareto_front(self, gamma: float = 1.0) -> list[np.ndarray]:
-        """The exact convex coverage set of the layout in force, with discount ``gamma``.
+        """The exact Pareto front of the layout in force, with discount ``gamma``.
 
-        One value vector per point (objective order), ordered by increasing weight of the first
-        objective: the policies optimal for some linear preference, found by exact planning over
-        the world's own rules (the CCS that ``rpb pareto`` prints).
+        One value vector per point (objective order), ordered by increasing first objective: the
+        expected discounted returns, from the start, of the deterministic policies that no other
+        dominates, found by exact planning over the world's own rules (MO-Gymnasium's worlds
+        hard-code theirs). Raises ``ValueError`` where the front is beyond the planner's budget;
+        ``convex_coverage_set`` is then still within reach.
         """
         return list(self._world.pareto_front(float(gamma)))
+
+    def convex_coverage_set(self, gamma: float = 1.0) -> list[np.ndarray]:
+        """The exact convex coverage set: the points of the front optimal for some linear preference.
+
+        Ordered by increasing weight of the first objective; the set ``rpb pareto`` prints.
+        """
+        return list(self._world.convex_coverage_set(float(gamma)))
 
     @property
     def objectives(self) -> list[str]:

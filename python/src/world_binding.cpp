@@ -94,17 +94,33 @@ class PyWorld {
   int width_ = 0, height_ = 0;
 };
 
-// The exact convex coverage set of a layout, as MO-Gymnasium's pareto_front: one value vector per point.
-py::list ccs_values(const Layout& layout, double gamma) {
-  check_gamma(gamma);
-  std::vector<CcsPoint> points;
+// Value vectors as a list of numpy arrays, computed without the GIL.
+template <class Compute>
+py::list value_list(Compute compute) {
+  std::vector<Vector> values;
   {
     py::gil_scoped_release release;
-    points = exact_ccs(layout, gamma);
+    values = compute();
   }
   py::list out;
-  for (const CcsPoint& p : points) out.append(to_array(p.value));
+  for (const Vector& v : values) out.append(to_array(v));
   return out;
+}
+
+// The exact Pareto front of a layout (MO-Gymnasium's pareto_front): one value vector per point.
+py::list pareto_values(const Layout& layout, double gamma) {
+  check_gamma(gamma);
+  return value_list([&] { return exact_pareto_front(layout, gamma); });
+}
+
+// The exact convex coverage set of a layout: one value vector per point.
+py::list ccs_values(const Layout& layout, double gamma) {
+  check_gamma(gamma);
+  return value_list([&] {
+    std::vector<Vector> values;
+    for (const CcsPoint& p : exact_ccs(layout, gamma)) values.push_back(p.value);
+    return values;
+  });
 }
 
 template <class T>
@@ -213,7 +229,10 @@ void bind_worlds(py::module_& m) {
       .def("render", &PyWorld::render, py::arg("width"), py::arg("height"))
       .def("close", &PyWorld::close)
       .def(
-          "pareto_front", [](const PyWorld& w, double gamma) { return ccs_values(w.layout(), gamma); },
+          "pareto_front", [](const PyWorld& w, double gamma) { return pareto_values(w.layout(), gamma); },
+          py::arg("gamma"))
+      .def(
+          "convex_coverage_set", [](const PyWorld& w, double gamma) { return ccs_values(w.layout(), gamma); },
           py::arg("gamma"))
       .def_property_readonly("events", &PyWorld::events)
       .def_property_readonly("backend",

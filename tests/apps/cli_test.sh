@@ -127,6 +127,12 @@ out=$("$rpb" pareto --world dst) || fail "pareto exited non-zero"
 [ "$(echo "$out" | head -1)" = "time,treasure,w_time_from,w_time_to" ] && pass || fail "pareto header: $out"
 [ "$(echo "$out" | wc -l)" -eq 3 ] && pass || fail "dst CCS should have two points: $out"
 [ "$("$rpb" pareto --world dst-convex --gamma 0.99 | wc -l)" -eq 11 ] && pass || fail "dst-convex gamma 0.99 should have ten points"
+# --front pareto prints the whole front: Deep Sea Treasure's ten published points, concave ones too.
+out=$("$rpb" pareto --world dst --front pareto) || fail "pareto --front pareto exited non-zero"
+[ "$(echo "$out" | head -1)" = "time,treasure" ] && pass || fail "pareto front header: $out"
+[ "$(echo "$out" | sed -n 2p)" = "-19,124" ] && [ "$(echo "$out" | sed -n 6p)" = "-9,16" ] && [ "$(echo "$out" | wc -l)" -eq 11 ] && pass || fail "dst front: $out"
+expect_error "pareto front beyond the budget" "needs more than .* vector comparisons; its convex coverage set is within reach" pareto --world sar --front pareto
+expect_error "pareto unknown front" "--front: .*not in" pareto --world dst --front convex
 expect_error "pareto gamma out of range" "--gamma: must be a number in \[0, 1\]" pareto --world dst --gamma 1.5
 
 # The comparison algorithms run through the same command, deterministic for any --jobs.

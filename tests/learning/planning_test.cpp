@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "rpb/learning/pareto.h"
 #include "rpb/worlds/map_file.h"
@@ -76,6 +77,58 @@ TEST(ExactCcs, ConvexDeepSeaTreasureUndiscountedIsTheMinimalNine) {
   for (const auto& p : ccs) EXPECT_NE(p.value, (Vector{{-14.0, 20.3}}));
   EXPECT_EQ(ccs.front().value, (Vector{{-19.0, 23.7}}));
   EXPECT_EQ(ccs.back().value, (Vector{{-1.0, 0.7}}));
+}
+
+constexpr double kTreasure[10] = {1, 2, 3, 5, 8, 16, 24, 50, 74, 124};
+
+TEST(ExactParetoFront, DeepSeaTreasureIsThePublishedFront) {
+  // Every treasure by its shortest path, concave points included; discounted, -1 per action and
+  // the treasure's value after the n-th. Ordered by increasing first objective: deepest first.
+  // With g = 0.9 the treasure 24 (13 actions) is dominated by the 16 (9 actions): 4 more actions
+  // cost time and 24 * 0.9^4 = 15.7 < 16. With 0.99 (24 * 0.99^4 = 23.1) all ten remain.
+  for (const double g : {1.0, 0.99, 0.9}) {
+    const auto front = exact_pareto_front(canonical_layout("dst"), g);
+    std::vector<int> expected;
+    for (int t = 9; t >= 0; --t)
+      if (!(g == 0.9 && kTreasure[t] == 24)) expected.push_back(t);
+    ASSERT_EQ(front.size(), expected.size()) << g;
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const double n = kSteps[expected[k]];
+      const double time = g == 1.0 ? -n : -(1 - std::pow(g, n)) / (1 - g);
+      EXPECT_NEAR(front[k][0], time, 1e-9) << g << " " << k;
+      EXPECT_NEAR(front[k][1], std::pow(g, n - 1) * kTreasure[expected[k]], 1e-9) << g << " " << k;
+    }
+  }
+}
+
+TEST(ExactParetoFront, AttackRiskGivesTwoPoints) {
+  // The corridor of AttackRiskIsPricedByTheModel: fetching the gold is worth 0.81 gold for 0.19
+  // expected attacks; staying home forever, nothing. Neither dominates the other; every other
+  // policy (touching the enemy and turning back, waiting by the gold) is dominated by one of them.
+  const Layout l = parse_map("world rg\nmap\n#G#\n#E#\n#H#\nend\n", "corridor");
+  const auto front = exact_pareto_front(l, 1.0);
+  ASSERT_EQ(front.size(), 2u);
+  EXPECT_NEAR(front[0][0], 0.0, 1e-12);
+  EXPECT_NEAR(front[0][1], 0.0, 1e-12);
+  EXPECT_NEAR(front[1][0], 0.81, 1e-12);
+  EXPECT_NEAR(front[1][1], -(0.1 + 0.9 * 0.1), 1e-12);
+}
+
+TEST(ExactParetoFront, HoldsTheConvexCoverageSetAndNoDominatedPoint) {
+  for (const char* name : {"dst-convex", "rg3"}) {
+    const Layout l = canonical_layout(name);
+    const auto front = exact_pareto_front(l, 0.99);
+    for (const auto& a : front) {
+      for (const auto& b : front) {
+        if (&a != &b) EXPECT_FALSE((a.array() >= b.array()).all()) << name;
+      }
+    }
+    for (const CcsPoint& c : exact_ccs(l, 0.99)) {
+      bool found = false;
+      for (const auto& v : front) found = found || (v - c.value).cwiseAbs().maxCoeff() < 1e-9;
+      EXPECT_TRUE(found) << name << " " << c.value.transpose();
+    }
+  }
 }
 
 TEST(Planning, FireOrDetourDependsOnTheWeight) {

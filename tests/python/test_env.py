@@ -145,16 +145,21 @@ def convex_coverage_set(points):
 
 
 @pytest.mark.parametrize("gamma", [1.0, 0.99, 0.9])
-def test_pareto_front_of_dst_is_the_convex_part_of_the_published_front(gamma):
+def test_pareto_front_of_dst_is_the_published_front(gamma):
     env = rpb.make("dst", backend="grid")
     # The discounted return of the shortest path to each treasure: -1 per action, the value on the last.
     published = np.array([[-sum(gamma**t for t in range(n)), gamma ** (n - 1) * v] for v, n in DST_FRONT])
     front = np.array(env.pareto_front(gamma))
-    expected = convex_coverage_set(published)
+    # Discounting can make a deeper treasure dominated by a nearer one (24 by 16 at gamma 0.9).
+    undominated = [p for p in published if not any((q >= p).all() and (q > p).any() for q in published)]
+    expected = np.array(sorted(undominated, key=lambda p: p[0]))
     assert front.shape == expected.shape, (front, expected)
     np.testing.assert_allclose(front, expected, rtol=0, atol=1e-9)
+    # The convex coverage set is its convex part.
+    ccs = np.array(env.convex_coverage_set(gamma))
+    np.testing.assert_allclose(ccs, convex_coverage_set(published), rtol=0, atol=1e-9)
     if gamma == 1.0:
-        np.testing.assert_array_equal(front, [[-19, 124], [-1, 1]])
+        np.testing.assert_array_equal(ccs, [[-19, 124], [-1, 1]])
 
 
 def test_plan_gives_the_optimal_value_for_one_preference():

@@ -32,6 +32,24 @@ struct CcsPoint {
 /// increasing weight of the first objective.
 std::vector<CcsPoint> exact_ccs(const Layout& layout, double gamma);
 
+/// The most vector comparisons the Pareto planner may make (several seconds on one core).
+inline constexpr double kParetoBudget = 1e9;
+
+/// The exact Pareto front of `layout` with discount `gamma` in [0, 1]: the value vectors, from the
+/// start state, of the deterministic policies (they may depend on time and on the random outcomes
+/// seen) that no other such policy dominates, ordered by increasing first objective (then the next).
+///
+/// Backward induction over sets of vectors on the planning model (rpb/learning/planning.h): at each
+/// (t, cell, s) the non-dominated vectors of all actions, where an action's vectors are the
+/// probability-weighted sums, over its enumerated outcomes, of the reward plus gamma times one vector
+/// of the outcome's own set (the policy may continue differently after each outcome). A sum is
+/// pruned to its non-dominated part after each outcome, which loses nothing: dominance survives
+/// adding the same vector. Vectors equal within kExactCcsTolerance of the returns' scale count once.
+/// exact_ccs is the part of this front that is optimal for some linear preference.
+/// Throws std::invalid_argument for a layout rpb cannot plan over (planning_problem), or once its
+/// comparisons of vectors exceed kParetoBudget (a stochastic world's front can grow quickly).
+std::vector<Vector> exact_pareto_front(const Layout& layout, double gamma);
+
 /// Hypervolume of the points dominated by `points` and dominating `reference`.
 double hypervolume(const std::vector<Vector>& points, const Vector& reference);
 
