@@ -340,7 +340,7 @@ int run_experiment(const ExperimentArgs& a) {
 }
 
 // Adds `more` (read_units of one folder) to `units`; throws when a unit differs between them.
-void add_units(std::map<std::string, FoundUnit>& units, std::map<std::string, FoundUnit> more) {
+void add_units(std::map<std::string, FoundUnit>& units, std::map<std::string, FoundUnit>&& more) {
   for (auto& [relative, unit] : more) {
     const auto [it, added] = units.try_emplace(relative, std::move(unit));
     if (!added && it->second.text != unit.text)

@@ -51,9 +51,7 @@ std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
                      last);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"rpb: multi-objective reinforcement learning in non-stationary physical worlds"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(RPB_VERSION));
@@ -94,4 +92,15 @@ int main(int argc, char** argv) {
     return fail(e.what(), 1);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {  // from building the commands or printing an error: nothing left to say it with
+    std::fputs("rpb: error: unexpected failure\n", stderr);
+    return 1;
+  }
 }

@@ -46,7 +46,6 @@ double max_distance(Distance kind, int) {
     case Distance::kManhattan:
       return 2.0;
     case Distance::kCosine:
-      return 1.0;
     case Distance::kHamming:
       return 1.0;
   }

@@ -28,7 +28,7 @@ std::vector<std::string> names_field(const jf::Json& j, std::string_view key) {
 
 // The initial values the `init` experiment compares, with the labels its conditions carry.
 struct InitChoice {
-  const char* label;
+  const char* label = nullptr;
   InitialValues init;
 };
 const InitChoice kInitChoices[] = {{"optimistic", {.kind = InitKind::kOptimistic}},
@@ -338,7 +338,7 @@ RpbChoice comparison_rpb(const ExperimentPlan& plan, const std::string& world, c
   RunConfig paper;
   apply_preset(Preset::kPaper, world, paper);
   if (plan.preset == Preset::kPaper) return {paper.rpb, "paper"};
-  const RpbChoice fallback{paper.rpb, "paper (sweeps not found)"};
+  RpbChoice fallback{paper.rpb, "paper (sweeps not found)"};
   if (!sweeps) return fallback;
   RpbChoice best{.rpb = paper.rpb, .source = "this plan's sweeps"};
   ExperimentPlan sweep_plan = plan;

@@ -32,13 +32,13 @@ std::vector<Eigen::VectorXd> polyhedron_vertices(const Eigen::MatrixXd& A, const
   const int d = static_cast<int>(A.cols());
   std::vector<Eigen::VectorXd> out;
   for_each_subset(static_cast<int>(A.rows()), d, [&](const std::vector<int>& rows) {
-    Eigen::MatrixXd M(d, d);
+    Eigen::MatrixXd system(d, d);
     Eigen::VectorXd r(d);
     for (int i = 0; i < d; ++i) {
-      M.row(i) = A.row(rows[static_cast<std::size_t>(i)]);
+      system.row(i) = A.row(rows[static_cast<std::size_t>(i)]);
       r[i] = b[rows[static_cast<std::size_t>(i)]];
     }
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(system);
     if (lu.rank() < d) return;
     const Eigen::VectorXd x = lu.solve(r);
     const double scale = 1.0 + b.cwiseAbs().maxCoeff();
@@ -67,21 +67,21 @@ std::vector<Vector> corner_weights(const std::vector<Vector>& values, int object
   const double scale = std::exp2(std::ceil(std::log2(largest)));
   const int d = objectives;  // M - 1 weights and y
   const int rows = objectives + static_cast<int>(values.size());
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, d);
+  Eigen::MatrixXd constraints = Eigen::MatrixXd::Zero(rows, d);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(rows);
-  for (int m = 0; m < objectives - 1; ++m) A(m, m) = -1.0;              // -w_m <= 0
-  for (int m = 0; m < objectives - 1; ++m) A(objectives - 1, m) = 1.0;  // sum w_m <= 1
+  for (int m = 0; m < objectives - 1; ++m) constraints(m, m) = -1.0;              // -w_m <= 0
+  for (int m = 0; m < objectives - 1; ++m) constraints(objectives - 1, m) = 1.0;  // sum w_m <= 1
   b[objectives - 1] = 1.0;
   for (std::size_t k = 0; k < values.size(); ++k) {
     const Vector& v = values[k];
     const int r = objectives + static_cast<int>(k);
-    for (int m = 0; m < objectives - 1; ++m) A(r, m) = (v[m] - v[objectives - 1]) / scale;
-    A(r, d - 1) = -1.0;
+    for (int m = 0; m < objectives - 1; ++m) constraints(r, m) = (v[m] - v[objectives - 1]) / scale;
+    constraints(r, d - 1) = -1.0;
     b[r] = -v[objectives - 1] / scale;
   }
   std::vector<Vector> corners;
   if (values.empty()) return corners;
-  for (const Eigen::VectorXd& x : polyhedron_vertices(A, b)) {
+  for (const Eigen::VectorXd& x : polyhedron_vertices(constraints, b)) {
     Vector w(objectives);
     double last = 1.0;
     for (int m = 0; m < objectives - 1; ++m) last -= (w[m] = std::max(0.0, x[m]));
@@ -101,14 +101,14 @@ std::vector<Vector> corner_weights(const std::vector<Vector>& values, int object
 double optimistic_value(const Vector& w, const std::vector<Vector>& visited,
                         const std::vector<double>& found) {
   const int d = static_cast<int>(w.size());
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(visited.size()), d);
+  Eigen::MatrixXd constraints(static_cast<Eigen::Index>(visited.size()), d);
   Eigen::VectorXd b(static_cast<Eigen::Index>(visited.size()));
   for (std::size_t k = 0; k < visited.size(); ++k) {
-    for (int m = 0; m < d; ++m) A(static_cast<Eigen::Index>(k), m) = visited[k][m];
+    for (int m = 0; m < d; ++m) constraints(static_cast<Eigen::Index>(k), m) = visited[k][m];
     b[static_cast<Eigen::Index>(k)] = found[k];
   }
   double best = -std::numeric_limits<double>::infinity();
-  for (const Eigen::VectorXd& v : polyhedron_vertices(A, b)) {
+  for (const Eigen::VectorXd& v : polyhedron_vertices(constraints, b)) {
     double value = 0;
     for (int m = 0; m < d; ++m) value += w[m] * v[m];
     best = std::max(best, value);

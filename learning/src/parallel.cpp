@@ -41,6 +41,7 @@ void parallel_for(int count, int jobs, const std::function<void(int)>& task,
   };
   const int threads_wanted = std::min(jobs, count);
   std::vector<std::thread> threads;
+  threads.reserve(static_cast<std::size_t>(threads_wanted));
   for (int t = 0; t < threads_wanted; ++t) threads.emplace_back(worker);
   {
     std::unique_lock lock(mutex);

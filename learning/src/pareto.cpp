@@ -142,8 +142,10 @@ std::vector<CcsPoint> exact_ccs(const Layout& layout, double gamma) {
       },
       OlsConfig{.epsilon = tolerance});
   std::vector<Vector> values;
+  values.reserve(found.size());
   for (const auto& f : found) values.push_back(f.value);
   std::vector<CcsPoint> ccs;
+  ccs.reserve(values.size());
   for (const Vector& v : values)
     ccs.push_back({.value = v,
                    .weight_from = Vector::Constant(objectives, 2.0),

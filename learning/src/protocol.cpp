@@ -42,9 +42,9 @@ std::string run_config_problem(const RunConfig& c, const WorldSpec& spec) {
     return fmt::format("the window must be 1 to {} episodes (the episodes per preference)",
                        c.episodes_per_preference);
   if (c.eval_episodes < 0) return "greedy evaluation episodes must not be negative";
-  if (const std::string p = sql_config_problem(c.sql); !p.empty()) return p;
+  if (std::string p = sql_config_problem(c.sql); !p.empty()) return p;
   if (c.algorithm == Algorithm::kRpb)
-    if (const std::string p = rpb_config_problem(c.rpb, objectives); !p.empty()) return p;
+    if (std::string p = rpb_config_problem(c.rpb, objectives); !p.empty()) return p;
   if (c.preferences.size() > 1 && bootstrapping_changes(c.algorithm, learner_config(c), c.preferences) == 0) {
     if (c.algorithm == Algorithm::kRpb) {
       double largest = 0;
@@ -304,6 +304,7 @@ Summary summarize(const std::vector<RunResult>& runs) {
   if (runs.empty()) return s;
   auto column = [&](auto member, std::size_t k) {
     std::vector<double> values;
+    values.reserve(runs.size());
     for (const RunResult& r : runs) values.push_back(static_cast<double>((r.*member)[k]));
     return stat(values);
   };

@@ -20,7 +20,7 @@ QTable QTable::filled(const WorldSpec& spec, const Vector& w, const Vector& vect
 }
 
 int QTable::greedy(int s, Rng& rng) const {
-  const double* row = &q[static_cast<std::size_t>(s * actions)];
+  const double* row = &q[entry(s, 0)];
   int best = 0, ties = 1;
   for (int a = 1; a < actions; ++a) {
     if (row[a] > row[best]) {
@@ -38,7 +38,7 @@ int QTable::greedy(int s, Rng& rng) const {
 }
 
 int QTable::greedy(int s) const {
-  const double* row = &q[static_cast<std::size_t>(s * actions)];
+  const double* row = &q[entry(s, 0)];
   int best = 0;
   for (int a = 1; a < actions; ++a)
     if (row[a] > row[best]) best = a;

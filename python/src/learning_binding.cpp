@@ -47,7 +47,7 @@ Vector to_vector(const std::vector<double>& w) {
 Vector preference(const std::vector<double>& w, int objectives) {
   if (w.size() > static_cast<std::size_t>(kMaxObjectives) || static_cast<int>(w.size()) != objectives)
     throw std::invalid_argument(fmt::format("a preference needs {} weights, got {}", objectives, w.size()));
-  const Vector v = to_vector(w);
+  Vector v = to_vector(w);
   if (const std::string problem = preference_problem(v, objectives); !problem.empty())
     throw std::invalid_argument(problem);
   return v;
@@ -125,6 +125,7 @@ py::dict summary(const std::vector<RunResult>& runs, const RunConfig& config, co
   out["window"] = effective_window(config);
   out["preferences"] = to_matrix(config.preferences, static_cast<Eigen::Index>(spec.objectives.size()));
   std::vector<std::uint64_t> seeds;
+  seeds.reserve(runs.size());
   for (const RunResult& r : runs) seeds.push_back(r.seed);
   out["seeds"] = to_array(seeds);
   out["gamma_c"] = figure(runs, &RunResult::gamma_c, s.gamma_c);

@@ -13,7 +13,8 @@ namespace py = pybind11;
 PYBIND11_MODULE(_rpb, m) {
   m.doc() = "rpb's libraries: worlds, batched stepping, learners and planning (use the rpb package)";
   m.attr("__version__") = RPB_VERSION;
-  py::register_exception_translator([](std::exception_ptr p) {
+  // pybind11's translator type takes the pointer by value.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const rpb::InputError& e) {

@@ -149,7 +149,7 @@ class PyBatch {
     batch_.reset(seed, out);
   }
 
-  void step(py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> actions,
+  void step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions,
             py::array_t<std::int64_t, py::array::c_style> states,
             py::array_t<double, py::array::c_style> rewards, py::array_t<bool, py::array::c_style> terminated,
             py::array_t<bool, py::array::c_style> truncated,

@@ -150,7 +150,7 @@ void VideoWriter::write(const Image& image) {
   if (!s.open) throw VideoError("the video is closed");
   // OpenCV drops frames of the wrong size silently (docs/platform.md): refuse them here.
   if (image.width != s.width || image.height != s.height ||
-      image.rgb.size() != static_cast<std::size_t>(s.width * s.height * 3))
+      image.rgb.size() != static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height) * 3)
     throw VideoError(
         fmt::format("frame is {}x{}, the video {}x{}", image.width, image.height, s.width, s.height));
   s.writer.write(to_bgr(image));

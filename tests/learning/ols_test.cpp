@@ -15,8 +15,9 @@ namespace {
 
 constexpr double kTolerance = 1e-9;
 
-std::vector<double> first_weights(std::vector<Vector> corners) {
+std::vector<double> first_weights(const std::vector<Vector>& corners) {
   std::vector<double> w;
+  w.reserve(corners.size());
   for (const Vector& c : corners) w.push_back(c[0]);
   std::sort(w.begin(), w.end());
   return w;
@@ -89,6 +90,7 @@ TEST(Ols, RecoversTheConvexHullOfAFiniteSetOfValueVectors) {
   };
   const auto found = ols<int>(2, solve);
   std::vector<int> ids;
+  ids.reserve(found.size());
   for (const auto& f : found) ids.push_back(f.policy);
   std::sort(ids.begin(), ids.end());
   EXPECT_EQ(ids, (std::vector<int>{0, 1, 2, 3, 4}));

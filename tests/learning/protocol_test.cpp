@@ -34,13 +34,13 @@ TEST(Protocol, GammaAndLossAreWindowMeansOfTheScalarizedReturns) {
   for (int p = 0; p < 3; ++p) {
     double first = 0, last = 0;
     for (int e = 0; e < 10; ++e) {
-      first += r.episodes[static_cast<std::size_t>(60 * p + e)].scalarized;
-      last += r.episodes[static_cast<std::size_t>(60 * p + 50 + e)].scalarized;
+      first += r.episodes[60 * static_cast<std::size_t>(p) + static_cast<std::size_t>(e)].scalarized;
+      last += r.episodes[60 * static_cast<std::size_t>(p) + 50 + static_cast<std::size_t>(e)].scalarized;
     }
     EXPECT_DOUBLE_EQ(r.gamma_l[static_cast<std::size_t>(p)], first / 10);
     EXPECT_DOUBLE_EQ(r.gamma_c[static_cast<std::size_t>(p)], last / 10);
     for (int e = 0; e < 60; ++e) {
-      const EpisodeRecord& ep = r.episodes[static_cast<std::size_t>(60 * p + e)];
+      const EpisodeRecord& ep = r.episodes[60 * static_cast<std::size_t>(p) + static_cast<std::size_t>(e)];
       EXPECT_EQ(ep.preference, p);
       EXPECT_DOUBLE_EQ(ep.scalarized, config.preferences[static_cast<std::size_t>(p)].dot(ep.returns));
     }

@@ -14,6 +14,7 @@ TEST(FuzzyRegions, FiveTriangularRegionsPartitionTheWeight) {
   const auto centres = fuzzy_centres(2, 5);
   ASSERT_EQ(centres.size(), 5u);
   std::vector<double> first;
+  first.reserve(centres.size());
   for (const Vector& c : centres) first.push_back(c[0]);
   EXPECT_EQ(first, (std::vector<double>{1.0, 0.75, 0.5, 0.25, 0.0}));
   // w0 = 0.375: half way between the centres 0.5 and 0.25.

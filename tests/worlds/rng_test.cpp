@@ -112,13 +112,13 @@ TEST(Rng, BelowRejectsABiasedDrawAndTakesTheNext) {
   // n = 2**31 + 1 rejects about half of all draws. Rng(1)'s first raw output, 0xb3f2af6d0fc710c5,
   // falls in the rejected zone; below(n) then takes the second, 0x853b559647364cea, and the stream
   // goes on at the third, 0x92f89756082a4514. r = Rng(1); r.below(n), hex(r.next())
-  constexpr std::uint32_t n = (1u << 31) + 1;
+  constexpr std::uint32_t kN = (1u << 31) + 1;
   Rng rng(1);
-  EXPECT_EQ(rng.below(n), 1117629131u);
+  EXPECT_EQ(rng.below(kN), 1117629131u);
   EXPECT_EQ(rng.next(), 0x92f89756082a4514ULL);
   // Rng(0)'s first draw is accepted: one raw output consumed.
   Rng accepted(0);
-  EXPECT_EQ(accepted.below(n), 1291202459u);
+  EXPECT_EQ(accepted.below(kN), 1291202459u);
   EXPECT_EQ(accepted.next(), 0xbf6e1f784956452aULL);
 }
 

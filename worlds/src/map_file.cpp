@@ -358,7 +358,9 @@ std::string format_map(const Layout& l) {
   grid[static_cast<std::size_t>(l.start)] = start;
   for (const Item& item : l.items) grid[static_cast<std::size_t>(item.cell)] = kind_info(item.kind).symbol;
   for (int r = 0; r < l.rows; ++r)
-    out += grid.substr(static_cast<std::size_t>(r * l.cols), static_cast<std::size_t>(l.cols)) + "\n";
+    out += grid.substr(static_cast<std::size_t>(r) * static_cast<std::size_t>(l.cols),
+                       static_cast<std::size_t>(l.cols)) +
+           "\n";
   out += "end\n";
   for (const Item& item : l.items) {
     std::string options;

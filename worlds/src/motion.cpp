@@ -6,10 +6,11 @@ namespace rpb {
 
 void GridMotion::load(const Layout& layout) {
   layout_ = &layout;
-  next_.assign(static_cast<std::size_t>(layout.cell_count() * kActionCount), 0);
+  next_.assign(static_cast<std::size_t>(layout.cell_count()) * kActionCount, 0);
   for (int c = 0; c < layout.cell_count(); ++c)
     for (int a = 0; a < kActionCount; ++a)
-      next_[static_cast<std::size_t>(c * kActionCount + a)] = grid_move(layout, c, a, 0).cell;
+      next_[static_cast<std::size_t>(c) * kActionCount + static_cast<std::size_t>(a)] =
+          grid_move(layout, c, a, 0).cell;
   static_mask_.assign(static_cast<std::size_t>(layout.cell_count()), 0);
   moving_.clear();
   for (std::size_t i = 0; i < layout.items.size(); ++i) {
@@ -26,7 +27,7 @@ void GridMotion::place(int cell, std::int64_t) { cell_ = cell; }
 Move GridMotion::move(int action, std::int64_t step, const TickObserver* observer) {
   // grid_move, from the cache: the cell never depends on time, fixed items never move.
   const int from = cell_;
-  cell_ = next_[static_cast<std::size_t>(from * kActionCount + action)];
+  cell_ = next_[static_cast<std::size_t>(from) * kActionCount + static_cast<std::size_t>(action)];
   if (observer) (*observer)(1.0, agent_position());
   std::uint64_t touched = static_mask_[static_cast<std::size_t>(cell_)];
   for (const int i : moving_)

@@ -28,12 +28,14 @@ struct QTable {
   /// A table whose every entry starts at `vector` (per objective) and `w . vector` (scalarized).
   static QTable filled(const WorldSpec& spec, const Vector& w, const Vector& vector);
 
-  double& at(int s, int a) { return q[static_cast<std::size_t>(s * actions + a)]; }
-  double at(int s, int a) const { return q[static_cast<std::size_t>(s * actions + a)]; }
-  double* vec(int s, int a) { return &qv[static_cast<std::size_t>((s * actions + a) * objectives)]; }
-  const double* vec(int s, int a) const {
-    return &qv[static_cast<std::size_t>((s * actions + a) * objectives)];
+  /// The index of (s, a) in `q`, computed in std::size_t.
+  std::size_t entry(int s, int a) const {
+    return static_cast<std::size_t>(s) * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a);
   }
+  double& at(int s, int a) { return q[entry(s, a)]; }
+  double at(int s, int a) const { return q[entry(s, a)]; }
+  double* vec(int s, int a) { return &qv[entry(s, a) * static_cast<std::size_t>(objectives)]; }
+  const double* vec(int s, int a) const { return &qv[entry(s, a) * static_cast<std::size_t>(objectives)]; }
 
   /// The greedy action in state `s`; ties are broken uniformly at random with `rng`.
   int greedy(int s, Rng& rng) const;

@@ -20,7 +20,9 @@ struct Image {
   int height = 0;
   std::vector<std::uint8_t> rgb;  ///< width * height * 3 bytes.
   const std::uint8_t* pixel(int x, int y) const {
-    return &rgb[static_cast<std::size_t>((y * width + x) * 3)];
+    return &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                 static_cast<std::size_t>(x)) *
+                3];
   }
 };
 
