@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Installs the Debian packages rpb needs to build, test and render (Debian 12, as root);
+# Installs the Debian packages rpb needs to build, test and render (Debian 12, as root; the
+# GStreamer plugins write the faststart H.264 videos, docs/rendering.md "The files");
 # `--fuzz` adds clang's libFuzzer for scripts/fuzz.sh.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libbullet-dev libeigen3-dev libosmesa6-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
+  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
   libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   python3-matplotlib python3-scipy python3-numpy
   pybind11-dev python3-dev python3-pytest python3-pandas

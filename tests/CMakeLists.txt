@@ -57,6 +57,9 @@ gtest_discover_tests(rpb_render_tests DISCOVERY_TIMEOUT 60)
 add_executable(rpb_osmesa_tests render/render_test.cpp)
 target_link_libraries(rpb_osmesa_tests PRIVATE rpb::render rpb::worlds GTest::gtest_main)
 gtest_discover_tests(rpb_osmesa_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS osmesa)
+# The MP4 itself, read by ffprobe: faststart, keyframes at most 2 s apart, BT.601 yuv420p tags.
+add_test(NAME render_video_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/video_file_test.sh $<TARGET_FILE:rpb>)
+set_tests_properties(render_video_file PROPERTIES LABELS osmesa)
 
 # The experiment driver at quick scale: sharded (sweeps, merge, comparisons, merge) equals unsharded.
 add_test(NAME experiment_shards

@@ -2,31 +2,56 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 
-#include "rpb/render/camera.h"
 #include "rpb/render/draw_list.h"
-#include "rpb/render/renderer.h"
 #include "rpb/render/video.h"
+#include "rpb/worlds/kinds.h"
 
 namespace rpb::render {
 namespace {
 
 // Frames due within this many seconds of an action's end belong to the next action.
 constexpr double kClockTolerance = 1e-9;
+// How long an event stays on the event line, and how long the attack flash lasts, seconds.
+constexpr double kEventSeconds = 1.2;
+constexpr double kFlashSeconds = 0.5;
+// The HUD's lines, whatever they say (the camera leaves their band free).
+constexpr int kHudLines = 5;
 
-// A frame on its way from the renderer to the encoder.
-struct Frame {
+// The words of the event line (Event bits, world.h).
+constexpr std::pair<std::uint32_t, const char*> kEventWords[] = {
+    {kEventFire, "fire touched"},
+    {kEventRescue, "victim rescued"},
+    {kEventDeath, "a victim died"},
+    {kEventTreasure, "treasure reached"},
+    {kEventPickUp, "resource picked up"},
+    {kEventAttack, "ATTACKED: sent home"},
+    {kEventDelivery, "resources delivered home"},
+    {kEventRelocation, "objects relocated"},
+    {kEventDrift, "physics drifted"},
+};
+
+// One panel of a frame on its way from the renderer to the encoder.
+struct Panel {
   Image image;
   Hud hud;
+};
+
+// A frame: its panels, side by side.
+struct Frame {
+  std::vector<Panel> panels;
   int index = 0;
 };
 
@@ -75,35 +100,254 @@ std::string vector_text(const Vector& v) {
   return s;
 }
 
+std::string event_text(std::uint32_t events) {
+  std::string s;
+  for (const auto& [bit, word] : kEventWords)
+    if (events & bit) s += fmt::format("{}{}", s.empty() ? "" : " | ", word);
+  return s;
+}
+
+// The objects' states, from the kinds table's words: "victims: waiting 2 (die at steps 40, 55),
+// rescued 1, dead 0"; "gold: carried". Empty for a world whose kinds have no such words.
+std::string status_text(const Snapshot& snap) {
+  std::string out;
+  for (const KindInfo& kind : item_kinds()) {
+    std::array<int, kBodyStatusCount> counts{};
+    std::vector<std::int64_t> deadlines;
+    bool any = false;
+    for (const Body& b : snap.bodies) {
+      if (b.kind != kind.body) continue;
+      any = true;
+      ++counts[static_cast<std::size_t>(b.status)];
+      if (b.deadline >= 0) deadlines.push_back(b.deadline);
+    }
+    if (!any) continue;
+    std::string part;
+    for (int st = 0; st < kBodyStatusCount; ++st) {
+      const std::string_view word = kind.status_words[static_cast<std::size_t>(st)];
+      // A status shown once, even where two share a word (rescued, and a victim counted taken).
+      if (word.empty() || std::find(kind.status_words.begin(), kind.status_words.begin() + st, word) !=
+                              kind.status_words.begin() + st)
+        continue;
+      int n = counts[static_cast<std::size_t>(st)];
+      for (int later = st + 1; later < kBodyStatusCount; ++later)
+        if (kind.status_words[static_cast<std::size_t>(later)] == word)
+          n += counts[static_cast<std::size_t>(later)];
+      if (kind.status_words[0].empty() && n == 0) continue;  // only states worth showing
+      part += fmt::format("{}{} {}", part.empty() ? "" : ", ", word, n);
+      if (st == 0 && !deadlines.empty()) {
+        std::sort(deadlines.begin(), deadlines.end());
+        part += fmt::format(" (lost at step {})", fmt::join(deadlines, ", "));
+      }
+    }
+    if (!part.empty()) out += fmt::format("{}{}: {}", out.empty() ? "" : " | ", kind.plural, part);
+  }
+  return out;
+}
+
+// One filmed policy: its world, renderer and camera, and the frames of its current episode.
+class Film {
+ public:
+  Film(World& world, const EpisodeJob& job, const VideoSettings& vs, int width)
+      : world_(world), job_(job), vs_(vs), spec_(world.spec()) {
+    state_ = world_.reset(job.seed);
+    const Layout& layout = world_.layout();
+    rows_ = layout.rows, cols_ = layout.cols;
+    renderer_ = std::make_unique<Renderer>(width, vs.height, rows_, cols_, vs.render);
+    width_ = width;
+    margin_ = static_cast<double>(hud_band_height(vs.height, kHudLines)) / vs.height;
+    if (vs.view == View::kTop) camera_ = top_view(rows_, cols_, width, vs.height, margin_);
+    if (vs.view == View::kOblique) camera_ = frame_world(rows_, cols_, width, vs.height, margin_);
+    rng_.emplace(derive_seed(job.seed, kPolicyStream));
+  }
+
+  const Renderer& renderer() const { return *renderer_; }
+  const Vector& total() const { return total_; }
+
+  // Begins episode `episode` (1-based).
+  void begin(int episode) {
+    if (episode > 1) state_ = world_.reset();
+    episode_ = episode;
+    total_ = Vector::Zero(static_cast<Eigen::Index>(spec_.objectives.size()));
+    clock_ = 0, due_ = 0, step_ = 0, done_ = false, end_.clear();
+    events_.clear();
+    if (const std::uint32_t e = world_.episode_events()) events_.push_back({0.0, e});
+    last_attack_ = -1e9;
+    pending_.clear();
+    held_.reset();
+  }
+
+  // The next frame of the episode, or nothing once it has ended (then held() shows its end).
+  std::optional<Panel> next() {
+    while (pending_.empty() && !done_) act();
+    if (pending_.empty()) return std::nullopt;
+    Panel p = std::move(pending_.front());
+    pending_.pop_front();
+    return p;
+  }
+
+  // The last moment of the episode, with its end reason.
+  Panel held() {
+    if (!held_) held_ = panel(world_.snapshot(), clock_);
+    return *held_;
+  }
+
+ private:
+  // Takes one action and renders the frames due during it.
+  void act() {
+    const Snapshot before = world_.snapshot();
+    const StepResult r = world_.step_observed(job_.policy(state_, *rng_), [](double, Point) {});
+    // Frames due during this action: the scene as the world had it at that fraction of it (the
+    // first frame of an episode shows it before the first action).
+    for (; static_cast<double>(due_) / vs_.fps < clock_ + job_.action_seconds - kClockTolerance; ++due_) {
+      const double t = static_cast<double>(due_) / vs_.fps;
+      const double fraction = (t - clock_) / job_.action_seconds;
+      pending_.push_back(panel(fraction > 0 ? world_.snapshot_at(fraction) : before, t));
+    }
+    clock_ += job_.action_seconds;
+    total_ += r.reward;
+    ++step_;
+    state_ = r.state;
+    if (r.events) events_.push_back({clock_, r.events});
+    if (r.events & kEventAttack) last_attack_ = clock_;
+    done_ = r.terminated || r.truncated;
+    if (r.terminated)
+      end_ = fmt::format("END: terminated at step {} (the task's end)", step_);
+    else if (r.truncated)
+      end_ = fmt::format("END: truncated at the step limit {}", spec_.step_limit);
+  }
+
+  Panel panel(const Snapshot& snap, double t) {
+    DrawList list = extract_draw_list(snap);
+    Camera camera = camera_;
+    if (vs_.view == View::kFollow) {
+      const DrawItem* a = find_agent(list);
+      camera = follow_view(rows_, cols_, width_, vs_.height, a ? a->x : (cols_ - 1) / 2.0,
+                           a ? a->y : (rows_ - 1) / 2.0, margin_);
+    }
+    if (vs_.view != View::kTop)
+      mark_occluders(
+          list, [&](double x, double y, double z) { return camera.project(x, y, z); }, camera.eye);
+    Hud hud;
+    const double wr = job_.preference.size() == total_.size() ? job_.preference.dot(total_) : 0.0;
+    hud.lines = {
+        fmt::format("{} | {} | episode {}/{} | step {}/{}", spec_.name, job_.algorithm, episode_,
+                    job_.episodes, step_, spec_.step_limit),
+        fmt::format("w = ({})   w.R = {:.2f}", vector_text(job_.preference), wr),
+        fmt::format("R = [{}] ({})", vector_text(total_), fmt::join(spec_.objectives, ", ")),
+        status_text(snap),
+    };
+    std::string events;
+    for (const auto& [when, bits] : events_)
+      if (t - when < kEventSeconds && t >= when - kClockTolerance) {
+        const std::string e = event_text(bits);
+        if (!e.empty() && events.find(e) == std::string::npos) events += (events.empty() ? "" : " | ") + e;
+      }
+    const bool ended = done_ && t >= clock_ - kClockTolerance;
+    hud.lines.push_back(ended ? end_ + (events.empty() ? "" : " | " + events) : events);
+    if (t - last_attack_ >= 0 && t - last_attack_ < kFlashSeconds)
+      hud.flash = static_cast<float>(1 - (t - last_attack_) / kFlashSeconds);
+    for (const SceneLabel& l : list.labels) {
+      const Eigen::Vector2d p = camera.project(l.x, l.y, l.z);
+      hud.labels.push_back({l.text, static_cast<int>(p.x()), static_cast<int>(p.y())});
+    }
+    if (const DrawItem* a = find_agent(list)) {
+      const double r = std::max(a->sx, a->sz) / 2 * 1.3;
+      const Eigen::Vector2d c = camera.project(a->x, a->y, a->z);
+      const Eigen::Vector2d e = camera.project(a->x + r, a->y, a->z);
+      const int px = std::max(4, static_cast<int>(std::abs(e.x() - c.x())) + 2);
+      hud.avoid.push_back({static_cast<int>(c.x()) - px, static_cast<int>(c.y()) - px,
+                           static_cast<int>(c.x()) + px, static_cast<int>(c.y()) + px});
+    }
+    return {.image = renderer_->draw(list, camera), .hud = std::move(hud)};
+  }
+
+  World& world_;
+  const EpisodeJob& job_;
+  const VideoSettings& vs_;
+  const WorldSpec& spec_;
+  std::unique_ptr<Renderer> renderer_;
+  Camera camera_;
+  std::optional<Rng> rng_;
+  int rows_ = 0, cols_ = 0, width_ = 0;
+  double margin_ = 0;
+  int state_ = 0, episode_ = 0, step_ = 0;
+  Vector total_;
+  double clock_ = 0;  // simulated seconds since the episode began
+  long due_ = 0;      // the next frame of the episode, due at due_ / fps seconds
+  bool done_ = false;
+  std::string end_;
+  std::vector<std::pair<double, std::uint32_t>> events_;  // (simulated time, Event bits)
+  double last_attack_ = -1e9;
+  std::deque<Panel> pending_;
+  std::optional<Panel> held_;  // the episode's last moment, rendered once
+};
+
+// Panels side by side into one image.
+Image side_by_side(std::vector<Panel>& panels) {
+  if (panels.size() == 1) return std::move(panels.front().image);
+  int width = 0;
+  const int height = panels.front().image.height;
+  for (const Panel& p : panels) width += p.image.width;
+  Image out{.width = width,
+            .height = height,
+            .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
+  int x0 = 0;
+  for (const Panel& p : panels) {
+    const auto row = static_cast<std::size_t>(p.image.width) * 3;
+    for (int y = 0; y < height; ++y)
+      std::memcpy(&out.rgb[(static_cast<std::size_t>(y) * width + x0) * 3], &p.image.rgb[y * row], row);
+    x0 += p.image.width;
+  }
+  // A dark line between panels.
+  x0 = 0;
+  for (std::size_t i = 0; i + 1 < panels.size(); ++i) {
+    x0 += panels[i].image.width;
+    for (int y = 0; y < height; ++y)
+      for (int dx = -1; dx <= 0; ++dx)
+        std::memset(&out.rgb[(static_cast<std::size_t>(y) * width + x0 + dx) * 3], 10, 3);
+  }
+  return out;
+}
+
 }  // namespace
 
-VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
+VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vector<EpisodeJob>& jobs,
+                              const VideoSettings& vs) {
   const auto started = std::chrono::steady_clock::now();
-  const WorldSpec& spec = world.spec();
-  if (job.episodes < 1) throw VideoError("at least one episode must be filmed");
+  if (jobs.empty() || worlds.size() != jobs.size()) throw VideoError("one world per filmed policy is needed");
+  for (const EpisodeJob& job : jobs) {
+    if (job.episodes < 1) throw VideoError("at least one episode must be filmed");
+    if (job.episodes != jobs.front().episodes)
+      throw VideoError("side-by-side films need equal episode counts");
+  }
+  const int n = static_cast<int>(jobs.size());
+  const int panel_width = vs.width / n / 2 * 2;
+  if (panel_width < 16) throw VideoError(fmt::format("{} panels do not fit in {} pixels", n, vs.width));
   if (!vs.frames_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(vs.frames_dir, ec);
     if (ec)
       throw VideoError(fmt::format("cannot create frames folder '{}': {}", vs.frames_dir, ec.message()));
   }
-  int state = world.reset(job.seed);
-  const Layout& layout = world.layout();
-  Renderer renderer(vs.width, vs.height, layout.rows, layout.cols);
-  Camera camera = frame_world(layout.rows, layout.cols, vs.width, vs.height);
-  VideoWriter writer(vs.out, vs.width, vs.height, vs.fps);
+  std::vector<std::unique_ptr<Film>> films;
+  for (int i = 0; i < n; ++i)
+    films.push_back(std::make_unique<Film>(*worlds[static_cast<std::size_t>(i)],
+                                           jobs[static_cast<std::size_t>(i)], vs, panel_width));
+  VideoWriter writer(vs.out, panel_width * n, vs.height, vs.fps);
 
   FrameQueue queue;
   std::exception_ptr encode_failure;
   std::thread encoder([&] {
     try {
       while (auto frame = queue.pop()) {
-        draw_hud(frame->image, frame->hud);
+        for (Panel& p : frame->panels) draw_hud(p.image, p.hud);
+        const Image image = side_by_side(frame->panels);
         if (!vs.frames_dir.empty())
           write_png(
               (std::filesystem::path(vs.frames_dir) / fmt::format("frame-{:06}.png", frame->index)).string(),
-              frame->image);
-        writer.write(frame->image);
+              image);
+        writer.write(image);
       }
     } catch (...) {
       encode_failure = std::current_exception();
@@ -112,47 +356,34 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
   });
 
   int index = 0;
-  auto emit = [&](const Snapshot& snap, const Hud& hud_base) {
-    DrawList list = extract_draw_list(snap);
-    Hud hud = hud_base;
-    for (const SceneLabel& l : list.labels) {
-      const Eigen::Vector2d p = camera.project(l.x, l.y, l.z);
-      hud.labels.push_back({l.text, static_cast<int>(p.x()) - 8, static_cast<int>(p.y())});
-    }
-    queue.push(Frame{.image = renderer.draw(list, camera), .hud = std::move(hud), .index = index++});
-  };
+  std::vector<std::vector<Vector>> returns(films.size());
   try {
-    Rng rng(derive_seed(job.seed, kPolicyStream));
-    for (int episode = 1; episode <= job.episodes; ++episode) {
-      if (episode > 1) state = world.reset();
-      Vector total = Vector::Zero(static_cast<Eigen::Index>(spec.objectives.size()));
-      double clock = 0;  // simulated seconds since the episode began
-      long due = 0;      // the next frame of the episode, due at due / fps seconds
-      int step = 0;
-      auto hud = [&] {
-        return Hud{
-            .lines = {fmt::format("{} | {} | episode {}/{} | step {}", spec.name, job.algorithm, episode,
-                                  job.episodes, step),
-                      fmt::format("preference ({})", vector_text(job.preference)),
-                      fmt::format("reward [{}] ({})", vector_text(total), fmt::join(spec.objectives, ", "))}};
-      };
-      for (bool done = false; !done;) {
-        const Snapshot before = world.snapshot();
-        const StepResult r = world.step_observed(job.policy(state, rng), [](double, Point) {});
-        // Frames due during this action: the scene as the world had it at that fraction of it
-        // (the first frame of an episode shows it before the first action).
-        for (; static_cast<double>(due) / vs.fps < clock + job.action_seconds - kClockTolerance; ++due) {
-          const double fraction = (static_cast<double>(due) / vs.fps - clock) / job.action_seconds;
-          emit(fraction > 0 ? world.snapshot_at(fraction) : before, hud());
+    for (int episode = 1; episode <= jobs.front().episodes; ++episode) {
+      for (auto& f : films) f->begin(episode);
+      std::vector<std::optional<Panel>> last(films.size());
+      for (bool running = true; running;) {
+        running = false;
+        Frame frame{.index = index};
+        for (std::size_t i = 0; i < films.size(); ++i) {
+          std::optional<Panel> p = films[i]->next();
+          if (p) {
+            running = true;
+            frame.panels.push_back(std::move(*p));
+          } else {
+            frame.panels.push_back(films[i]->held());
+          }
         }
-        clock += job.action_seconds;
-        total += r.reward;
-        ++step;
-        state = r.state;
-        done = r.terminated || r.truncated;
+        if (running) {
+          ++index;
+          queue.push(std::move(frame));
+        }
       }
-      const Snapshot last = world.snapshot();
-      for (long k = std::lround(vs.hold_seconds * vs.fps); k > 0; --k) emit(last, hud());
+      for (long k = std::lround(vs.hold_seconds * vs.fps); k > 0; --k) {
+        Frame frame{.index = index++};
+        for (auto& f : films) frame.panels.push_back(f->held());
+        queue.push(std::move(frame));
+      }
+      for (std::size_t i = 0; i < films.size(); ++i) returns[i].push_back(films[i]->total());
     }
   } catch (...) {
     queue.stop();
@@ -165,9 +396,17 @@ VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& vs) {
   writer.close();
   return {.path = writer.path(),
           .codec = writer.codec(),
+          .faststart = writer.faststart(),
           .frames = writer.frames(),
+          .width = panel_width * n,
+          .height = vs.height,
           .seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
-          .gl_renderer = renderer.gl_renderer()};
+          .gl_renderer = films.front()->renderer().gl_renderer(),
+          .returns = std::move(returns)};
+}
+
+VideoResult film(World& world, const EpisodeJob& job, const VideoSettings& settings) {
+  return film_side_by_side({&world}, {job}, settings);
 }
 
 }  // namespace rpb::render

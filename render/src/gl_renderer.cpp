@@ -1,4 +1,7 @@
 // OSMesa + OpenGL 3.3 implementation of rpb::render::Renderer: the only file that includes OSMesa.
+// Each frame: a depth pass from the light into the shadow map, then the scene into a 4x
+// multisampled framebuffer (ground, solid items, see-through items back to front, the agent's
+// outline and its x-ray through occluders), resolved into OSMesa's buffer (docs/rendering.md).
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -6,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -15,29 +19,58 @@ namespace rpb::render {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr float kOutlineScale = 1.32f;  // the outline's sphere against the agent's
+constexpr float kXrayAlpha = 0.6f;      // the agent's opacity where something hides it
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 uniform mat4 mvp;
+uniform mat4 model;
 uniform mat3 normal_matrix;
+uniform mat4 light_vp;
 out vec3 world_normal;
+out vec4 light_position;
 void main() {
-  world_normal = normalize(normal_matrix * normal);
+  world_normal = normal_matrix * normal;
+  light_position = light_vp * (model * vec4(position, 1.0));
   gl_Position = mvp * vec4(position, 1.0);
 })";
 
+// Hemisphere ambient plus one directional light, shadowed through the shadow map (its linear
+// filter on a depth comparison gives 2x2 percentage-closer filtering); upward
+// faces take the top colour; glow mixes in the unlit colour.
 const char* kFragmentShader = R"(#version 330 core
 in vec3 world_normal;
+in vec4 light_position;
 uniform vec3 colour;
-uniform float lit;
+uniform vec3 top_colour;
+uniform float glow;
+uniform float alpha;
+uniform vec3 light_direction;
+uniform sampler2DShadow shadow_map;
+uniform float use_shadow;
 out vec4 fragment;
 void main() {
-  vec3 light = normalize(vec3(-0.4, -0.6, 1.0));
-  float diffuse = max(dot(normalize(world_normal), light), 0.0);
-  float shade = mix(1.0, 0.45 + 0.55 * diffuse, lit);
-  fragment = vec4(colour * shade, 1.0);
+  vec3 n = normalize(world_normal);
+  vec3 base = n.z > 0.7 ? top_colour : colour;
+  float diffuse = max(dot(n, light_direction), 0.0);
+  float light = 1.0;
+  if (use_shadow > 0.5 && diffuse > 0.0) {
+    vec3 p = light_position.xyz / light_position.w * 0.5 + 0.5;
+    light = texture(shadow_map, vec3(p.xy, p.z - 0.003));  // 2x2 PCF by the linear filter
+  }
+  float shade = 0.34 + 0.14 * n.z + 0.58 * diffuse * light;
+  fragment = vec4(mix(base * shade, base, glow), alpha);
 })";
+
+const char* kDepthVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); })";
+
+const char* kDepthFragmentShader = R"(#version 330 core
+void main() {})";
 
 // Interleaved position + normal triangles of the unit shapes, centred at the origin.
 std::vector<float> box_mesh() {
@@ -97,6 +130,25 @@ std::vector<float> cylinder_mesh(int slices = 20) {
   return v;
 }
 
+// A cone of unit height and base diameter, its apex up (at z = 0.5).
+std::vector<float> cone_mesh(int slices = 20) {
+  std::vector<float> v;
+  for (int i = 0; i < slices; ++i) {
+    const double a = 2 * kPi * i / slices, b = 2 * kPi * (i + 1) / slices, m = (a + b) / 2;
+    const float ca = static_cast<float>(std::cos(a)), sa = static_cast<float>(std::sin(a));
+    const float cb = static_cast<float>(std::cos(b)), sb = static_cast<float>(std::sin(b));
+    // The side's normal leans out by the slope (radius 0.5 over height 1).
+    const float k = 1.0f / std::sqrt(1.25f);
+    const float na[3] = {ca * k, sa * k, 0.5f * k}, nb[3] = {cb * k, sb * k, 0.5f * k};
+    const float nm[3] = {static_cast<float>(std::cos(m)) * k, static_cast<float>(std::sin(m)) * k, 0.5f * k};
+    v.insert(v.end(), {0.5f * ca, 0.5f * sa, -0.5f, na[0], na[1], na[2], 0.5f * cb, 0.5f * sb, -0.5f, nb[0],
+                       nb[1], nb[2], 0, 0, 0.5f, nm[0], nm[1], nm[2]});
+    v.insert(v.end(), {0, 0, -0.5f, 0, 0, -1, 0.5f * cb, 0.5f * sb, -0.5f, 0, 0, -1, 0.5f * ca, 0.5f * sa,
+                       -0.5f, 0, 0, -1});
+  }
+  return v;
+}
+
 // The ground: one quad under the grid (z = 0) and the cell lines just above it.
 std::vector<float> ground_mesh(int rows, int cols) {
   const float x0 = -0.5f, x1 = cols - 0.5f, y0 = -0.5f, y1 = rows - 0.5f;
@@ -150,31 +202,99 @@ GLuint compile(GLenum type, const char* source) {
   return shader;
 }
 
+GLuint link(const char* vertex, const char* fragment) {
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, compile(GL_VERTEX_SHADER, vertex));
+  glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment));
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw RenderError("shader program does not link");
+  return program;
+}
+
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& up) {
+  const Eigen::Vector3d f = (target - eye).normalized();
+  const Eigen::Vector3d s = f.cross(up).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Eigen::Vector3d light_direction() {
+  return Eigen::Vector3d(kLightDirection[0], kLightDirection[1], kLightDirection[2]).normalized();
+}
+
+// The light's view and orthographic projection, covering the world and its wall.
+Eigen::Matrix4f light_matrix(int rows, int cols) {
+  const Eigen::Vector3d centre((cols - 1) / 2.0, (rows - 1) / 2.0, 0.0);
+  const double r = 0.5 * std::hypot(cols + 2.0, rows + 2.0) + 1.0;
+  const Eigen::Vector3d eye = centre + light_direction() * (r + 5);
+  const Eigen::Matrix4d view = look_at(eye, centre, Eigen::Vector3d(0, 0, 1));
+  Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
+  const double near = 0.1, far = 2 * r + 10;
+  ortho(0, 0) = 1 / r, ortho(1, 1) = 1 / r, ortho(2, 2) = -2 / (far - near);
+  ortho(2, 3) = -(far + near) / (far - near);
+  return (ortho * view).cast<float>();
+}
+
+Eigen::Matrix4f model_of(const DrawItem& item, float scale = 1.0f) {
+  Eigen::Affine3f model = Eigen::Affine3f::Identity();
+  model.translate(
+      Eigen::Vector3f(static_cast<float>(item.x), static_cast<float>(item.y), static_cast<float>(item.z)));
+  if (item.yaw != 0)
+    model.rotate(Eigen::AngleAxisf(static_cast<float>(item.yaw * kPi / 180), Eigen::Vector3f::UnitZ()));
+  if (item.tilt != 0)
+    model.rotate(Eigen::AngleAxisf(static_cast<float>(item.tilt * kPi / 180), Eigen::Vector3f::UnitX()));
+  model.scale(
+      Eigen::Vector3f(static_cast<float>(item.sx), static_cast<float>(item.sy), static_cast<float>(item.sz)) *
+      scale);
+  return model.matrix();
+}
+
 }  // namespace
 
 struct Renderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> rgba;
   Image image;
-  GLuint program = 0;
-  GLint u_mvp = -1, u_normal = -1, u_colour = -1, u_lit = -1;
-  std::array<Mesh, 3> shapes;  // indexed by Shape
+  RenderSettings settings;
+  int samples = 1;
+  GLuint program = 0, depth_program = 0;
+  GLint u_mvp = -1, u_model = -1, u_normal = -1, u_light_vp = -1, u_colour = -1, u_top = -1, u_glow = -1,
+        u_alpha = -1, u_light_direction = -1, u_shadow_map = -1, u_use_shadow = -1;
+  GLint u_depth_mvp = -1;
+  std::array<Mesh, kShapeCount> shapes;  // indexed by Shape
   Mesh ground, lines;
+  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
+  GLuint shadow_fbo = 0, shadow_texture = 0;
+  Eigen::Matrix4f light_vp = Eigen::Matrix4f::Identity();
 
   ~Impl() {
     if (context) OSMesaDestroyContext(context);
   }
 };
 
-Renderer::Renderer(int width, int height, int rows, int cols) : impl_(std::make_unique<Impl>()) {
+Renderer::Renderer(int width, int height, int rows, int cols, const RenderSettings& settings)
+    : impl_(std::make_unique<Impl>()) {
   if (width < 16 || height < 16 || width > 8192 || height > 8192 || width % 2 || height % 2)
     throw RenderError(
         fmt::format("frame size {}x{} must be even and 16 to 8192 pixels per side", width, height));
   Impl& s = *impl_;
+  s.settings = settings;
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,
                             24,
+                            OSMESA_STENCIL_BITS,
+                            8,
                             OSMESA_PROFILE,
                             OSMESA_CORE_PROFILE,
                             OSMESA_CONTEXT_MAJOR_VERSION,
@@ -194,23 +314,69 @@ Renderer::Renderer(int width, int height, int rows, int cols) : impl_(std::make_
              .height = height,
              .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
 
-  s.program = glCreateProgram();
-  glAttachShader(s.program, compile(GL_VERTEX_SHADER, kVertexShader));
-  glAttachShader(s.program, compile(GL_FRAGMENT_SHADER, kFragmentShader));
-  glLinkProgram(s.program);
-  GLint ok = 0;
-  glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
-  if (!ok) throw RenderError("shader program does not link");
+  s.program = link(kVertexShader, kFragmentShader);
+  s.depth_program = link(kDepthVertexShader, kDepthFragmentShader);
   s.u_mvp = glGetUniformLocation(s.program, "mvp");
+  s.u_model = glGetUniformLocation(s.program, "model");
   s.u_normal = glGetUniformLocation(s.program, "normal_matrix");
+  s.u_light_vp = glGetUniformLocation(s.program, "light_vp");
   s.u_colour = glGetUniformLocation(s.program, "colour");
-  s.u_lit = glGetUniformLocation(s.program, "lit");
+  s.u_top = glGetUniformLocation(s.program, "top_colour");
+  s.u_glow = glGetUniformLocation(s.program, "glow");
+  s.u_alpha = glGetUniformLocation(s.program, "alpha");
+  s.u_light_direction = glGetUniformLocation(s.program, "light_direction");
+  s.u_shadow_map = glGetUniformLocation(s.program, "shadow_map");
+  s.u_use_shadow = glGetUniformLocation(s.program, "use_shadow");
+  s.u_depth_mvp = glGetUniformLocation(s.depth_program, "mvp");
   s.shapes[static_cast<int>(Shape::kBox)] = upload(box_mesh());
   s.shapes[static_cast<int>(Shape::kSphere)] = upload(sphere_mesh());
   s.shapes[static_cast<int>(Shape::kCylinder)] = upload(cylinder_mesh());
+  s.shapes[static_cast<int>(Shape::kCone)] = upload(cone_mesh());
   s.ground = upload(ground_mesh(rows, cols));
   s.lines = upload(grid_lines(rows, cols));
-  glViewport(0, 0, width, height);
+  s.light_vp = light_matrix(rows, cols);
+
+  // The multisampled framebuffer, resolved into OSMesa's buffer after each frame.
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  s.samples = std::clamp(settings.samples, 1, std::max(1, max_samples));
+  if (s.samples > 1) {
+    glGenFramebuffers(1, &s.msaa_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.msaa_fbo);
+    glGenRenderbuffers(1, &s.msaa_colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_colour);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s.samples, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s.msaa_colour);
+    glGenRenderbuffers(1, &s.msaa_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s.samples, GL_DEPTH24_STENCIL8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, s.msaa_depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError(fmt::format("cannot make a {}x multisampled framebuffer", s.samples));
+  }
+  if (settings.shadows) {
+    const int n = std::clamp(settings.shadow_size, 64, 8192);
+    glGenTextures(1, &s.shadow_texture);
+    glBindTexture(GL_TEXTURE_2D, s.shadow_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, n, n, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1, 1, 1, 1};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &s.shadow_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, s.shadow_texture, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError("cannot make the shadow map's framebuffer");
+    s.settings.shadow_size = n;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glEnable(GL_DEPTH_TEST);
 }
 
@@ -221,37 +387,128 @@ std::string Renderer::gl_renderer() const {
   return name ? name : "";
 }
 
+int Renderer::samples() const { return impl_->samples; }
+
 const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   Impl& s = *impl_;
   OSMesaMakeCurrent(s.context, s.rgba.data(), GL_UNSIGNED_BYTE, s.image.width, s.image.height);
+  const int w = s.image.width, h = s.image.height;
+
+  // 1. The shadow map: depth from the light.
+  if (s.settings.shadows) {
+    glBindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo);
+    glViewport(0, 0, s.settings.shadow_size, s.settings.shadow_size);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glUseProgram(s.depth_program);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);
+    for (const DrawItem& item : list.items) {
+      if (item.z + item.sz / 2 < 0.05) continue;  // flat things cast no shadow worth the time
+      const Eigen::Matrix4f mvp = s.light_vp * model_of(item);
+      glUniformMatrix4fv(s.u_depth_mvp, 1, GL_FALSE, mvp.data());
+      const Mesh& mesh = s.shapes[static_cast<int>(item.shape)];
+      glBindVertexArray(mesh.vao);
+      glDrawArrays(GL_TRIANGLES, 0, mesh.count);
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  // 2. The scene.
+  glBindFramebuffer(GL_FRAMEBUFFER, s.samples > 1 ? s.msaa_fbo : 0);
+  glViewport(0, 0, w, h);
   glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glUseProgram(s.program);
+  const Eigen::Vector3f light = light_direction().cast<float>();
+  glUniform3f(s.u_light_direction, light.x(), light.y(), light.z());
+  glUniformMatrix4fv(s.u_light_vp, 1, GL_FALSE, s.light_vp.data());
+  glUniform1f(s.u_use_shadow, s.settings.shadows ? 1.0f : 0.0f);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, s.shadow_texture);
+  glUniform1i(s.u_shadow_map, 0);
   const Eigen::Matrix4f vp = (camera.projection * camera.view).cast<float>();
-  auto draw_mesh = [&](const Mesh& mesh, const Eigen::Matrix4f& model, const Colour& c, float lit,
-                       GLenum mode) {
+  auto draw_mesh = [&](const Mesh& mesh, const Eigen::Matrix4f& model, const Colour& c, const Colour& top,
+                       float glow, float alpha, GLenum mode) {
     const Eigen::Matrix4f mvp = vp * model;
     const Eigen::Matrix3f normal = model.block<3, 3>(0, 0).inverse().transpose();
     glUniformMatrix4fv(s.u_mvp, 1, GL_FALSE, mvp.data());
+    glUniformMatrix4fv(s.u_model, 1, GL_FALSE, model.data());
     glUniformMatrix3fv(s.u_normal, 1, GL_FALSE, normal.data());
     glUniform3f(s.u_colour, c.r, c.g, c.b);
-    glUniform1f(s.u_lit, lit);
+    glUniform3f(s.u_top, top.r, top.g, top.b);
+    glUniform1f(s.u_glow, glow);
+    glUniform1f(s.u_alpha, alpha);
     glBindVertexArray(mesh.vao);
     glDrawArrays(mode, 0, mesh.count);
   };
-  draw_mesh(s.ground, Eigen::Matrix4f::Identity(), list.ground, 0.0f, GL_TRIANGLES);
-  draw_mesh(s.lines, Eigen::Matrix4f::Identity(), list.grid_lines, 0.0f, GL_LINES);
+  auto draw_item = [&](const DrawItem& item, float scale = 1.0f) {
+    draw_mesh(s.shapes[static_cast<int>(item.shape)], model_of(item, scale), item.colour, item.top, item.glow,
+              item.alpha, GL_TRIANGLES);
+  };
+  draw_mesh(s.ground, Eigen::Matrix4f::Identity(), list.ground, list.ground, 0.0f, 1.0f, GL_TRIANGLES);
+  draw_mesh(s.lines, Eigen::Matrix4f::Identity(), list.grid_lines, list.grid_lines, 1.0f, 1.0f, GL_LINES);
+  std::vector<const DrawItem*> see_through, riding;
   for (const DrawItem& item : list.items) {
-    Eigen::Affine3f model = Eigen::Affine3f::Identity();
-    model.translate(
-        Eigen::Vector3f(static_cast<float>(item.x), static_cast<float>(item.y), static_cast<float>(item.z)));
-    model.scale(Eigen::Vector3f(static_cast<float>(item.sx), static_cast<float>(item.sy),
-                                static_cast<float>(item.sz)));
-    draw_mesh(s.shapes[static_cast<int>(item.shape)], model.matrix(), item.colour, 1.0f, GL_TRIANGLES);
+    if (item.rides_agent)
+      riding.push_back(&item);
+    else if (item.alpha < 1.0f)
+      see_through.push_back(&item);
+    else
+      draw_item(item);
+  }
+  // See-through items back to front, blended, not hiding what lies behind them.
+  if (!see_through.empty()) {
+    auto distance = [&](const DrawItem* it) {
+      return (Eigen::Vector3d(it->x, it->y, it->z) - camera.eye).squaredNorm();
+    };
+    std::stable_sort(see_through.begin(), see_through.end(),
+                     [&](const DrawItem* a, const DrawItem* b) { return distance(a) > distance(b); });
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (const DrawItem* item : see_through) draw_item(*item);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+  // The agent: its outline on top of everything, and its body seen through what hides it.
+  const DrawItem* agent = find_agent(list);
+  if (agent && s.settings.agent_outline) {
+    const Colour outline{kOutlineColour[0], kOutlineColour[1], kOutlineColour[2]};
+    glEnable(GL_STENCIL_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    draw_item(*agent);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_NOTEQUAL, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    draw_mesh(s.shapes[static_cast<int>(agent->shape)], model_of(*agent, kOutlineScale), outline, outline,
+              1.0f, 1.0f, GL_TRIANGLES);
+    glDisable(GL_STENCIL_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    draw_mesh(s.shapes[static_cast<int>(agent->shape)], model_of(*agent), agent->colour, agent->top, 0.5f,
+              kXrayAlpha, GL_TRIANGLES);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glClear(GL_DEPTH_BUFFER_BIT);  // what the agent carries shows over everything, as it does
+  }
+  for (const DrawItem* item : riding) draw_item(*item);
+  // 3. Resolve the samples into OSMesa's buffer.
+  if (s.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   glFinish();
   // OSMesa's rows run from the bottom; the image's from the top.
-  const int w = s.image.width, h = s.image.height;
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* src = &s.rgba[static_cast<std::size_t>((h - 1 - y) * w) * 4];
     std::uint8_t* dst = &s.image.rgb[static_cast<std::size_t>(y * w) * 3];

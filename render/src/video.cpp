@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <optional>
 
 #include "rpb/worlds/input.h"
 
@@ -20,6 +23,9 @@ namespace rpb::render {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The longest gap between two keyframes, in seconds of video.
+constexpr double kKeyframeSeconds = 1.0;
 
 cv::Mat wrap(Image& image) { return cv::Mat(image.height, image.width, CV_8UC3, image.rgb.data()); }
 
@@ -56,6 +62,19 @@ void check_writable(const std::string& path) {
   ::unlink(probe.c_str());
 }
 
+// The GStreamer pipeline that writes browser-friendly H.264 (docs/rendering.md, "The files"):
+// BT.601 limited-range YUV 4:2:0 tagged as such, High profile, a keyframe every second (at most
+// kKeyframeSeconds apart), and the moov box ahead of the media data (faststart) so that a browser
+// starts playing before the whole file has arrived.
+std::string gstreamer_pipeline(const std::string& location, double fps) {
+  const long keyframes = std::max(1L, std::lround(fps * kKeyframeSeconds));
+  return fmt::format(
+      "appsrc ! videoconvert ! video/x-raw,format=I420,colorimetry=bt601 ! x264enc key-int-max={} "
+      "speed-preset=veryfast ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink "
+      "location=\"{}\"",
+      keyframes, location);
+}
+
 }  // namespace
 
 void check_video_path(const std::string& path) {
@@ -65,21 +84,100 @@ void check_video_path(const std::string& path) {
   check_writable(path);
 }
 
+namespace {
+
+double text_scale(int height) { return std::max(0.4, height / 960.0); }
+int line_height(int height) { return static_cast<int>(22 * text_scale(height) / 0.5); }
+
+}  // namespace
+
+int hud_band_height(int height, int lines) {
+  return lines > 0 ? std::min(height, 8 + line_height(height) * lines) : 0;
+}
+
+std::vector<PixelBox> place_labels(const std::vector<PixelLabel>& labels, const std::vector<PixelBox>& avoid,
+                                   int width, int height, int lines) {
+  const double scale = text_scale(height) * 0.9;
+  const int band = hud_band_height(height, lines);
+  constexpr int kPad = 3;  // the plate's margin around the text
+  std::vector<PixelBox> placed;
+  placed.reserve(labels.size());
+  for (const PixelLabel& l : labels) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(l.text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+    const int w = size.width + 2 * kPad, h = size.height + baseline + 2 * kPad;
+    auto box_at = [&](int cx, int bottom) {
+      return PixelBox{cx - w / 2, bottom - h, cx - w / 2 + w, bottom};
+    };
+    auto fits = [&](const PixelBox& b) {
+      if (b.x0 < 0 || b.x1 > width || b.y0 < band || b.y1 > height) return false;
+      for (const PixelBox& o : placed)
+        if (b.overlaps(o)) return false;
+      for (const PixelBox& o : avoid)
+        if (b.overlaps(o)) return false;
+      return true;
+    };
+    // Candidates by distance from the anchor: centred above it, then rings of offsets around it
+    // in steps of half the plate.
+    std::optional<PixelBox> chosen;
+    if (const PixelBox b = box_at(l.x, l.y); fits(b)) chosen = b;
+    constexpr int kOffsets[8][2] = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}, {-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
+    for (int ring = 1; ring <= 12 && !chosen; ++ring)
+      for (const auto& o : kOffsets) {
+        const PixelBox b = box_at(l.x + o[0] * ring * (w / 2 + 1), l.y + o[1] * ring * (h / 2 + 1));
+        if (fits(b)) {
+          chosen = b;
+          break;
+        }
+      }
+    if (!chosen) {
+      // Nowhere near: the first free slot in a column down the right edge, else stacked there.
+      for (int y = band + h; y <= height && !chosen; y += h) {
+        const PixelBox b{width - w, y - h, width, y};
+        if (fits(b)) chosen = b;
+      }
+      if (!chosen) chosen = box_at(std::clamp(l.x, w / 2, width - w / 2), std::clamp(l.y, band + h, height));
+    }
+    placed.push_back(*chosen);
+  }
+  return placed;
+}
+
 void draw_hud(Image& image, const Hud& hud) {
   cv::Mat m = wrap(image);
-  const double scale = std::max(0.4, image.height / 960.0);
-  const int line = static_cast<int>(22 * scale / 0.5);
-  if (!hud.lines.empty()) {
-    const int band = 8 + line * static_cast<int>(hud.lines.size());
-    cv::Mat top = m(cv::Rect(0, 0, image.width, std::min(band, image.height)));
-    top *= 0.35;  // darken behind the text
+  const double scale = text_scale(image.height);
+  const int line = line_height(image.height);
+  const int lines = static_cast<int>(hud.lines.size());
+  if (hud.flash > 0) {  // a border that fades: thick and strong at 1
+    const int t = std::max(2, static_cast<int>(image.height * 0.03 * hud.flash));
+    const cv::Scalar c(hud.flash_rgb[0], hud.flash_rgb[1], hud.flash_rgb[2]);
+    cv::Mat tinted;
+    m.copyTo(tinted);
+    cv::rectangle(tinted, cv::Rect(0, 0, image.width, image.height), c, 2 * t);
+    cv::addWeighted(tinted, 0.85 * hud.flash, m, 1 - 0.85 * hud.flash, 0, m);
   }
-  for (std::size_t i = 0; i < hud.lines.size(); ++i)
-    cv::putText(m, hud.lines[i], {8, line * static_cast<int>(i + 1)}, cv::FONT_HERSHEY_SIMPLEX, scale,
-                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-  for (const PixelLabel& l : hud.labels)
-    cv::putText(m, l.text, {l.x, l.y}, cv::FONT_HERSHEY_SIMPLEX, scale * 0.9, cv::Scalar(20, 20, 20), 2,
-                cv::LINE_AA);
+  if (lines > 0) {
+    cv::Mat top = m(cv::Rect(0, 0, image.width, hud_band_height(image.height, lines)));
+    top *= 0.3;  // darken behind the text
+  }
+  for (int i = 0; i < lines; ++i)
+    cv::putText(m, hud.lines[static_cast<std::size_t>(i)], {8, line * (i + 1)}, cv::FONT_HERSHEY_SIMPLEX,
+                scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  const std::vector<PixelBox> boxes = place_labels(hud.labels, hud.avoid, image.width, image.height, lines);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const PixelBox& b = boxes[i];
+    const cv::Rect r =
+        cv::Rect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0) & cv::Rect(0, 0, image.width, image.height);
+    if (r.area() == 0) continue;
+    cv::Mat plate = m(r);
+    plate = plate * 0.25 + cv::Scalar(12, 12, 12);  // a dark plate: legible on any background
+    cv::rectangle(m, r, cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+    int baseline = 0;
+    const cv::Size size =
+        cv::getTextSize(hud.labels[i].text, cv::FONT_HERSHEY_SIMPLEX, scale * 0.9, 1, &baseline);
+    cv::putText(m, hud.labels[i].text, {b.x0 + (b.x1 - b.x0 - size.width) / 2, b.y1 - 3 - baseline},
+                cv::FONT_HERSHEY_SIMPLEX, scale * 0.9, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
 }
 
 void write_png(const std::string& path, const Image& image) {
@@ -103,7 +201,7 @@ struct VideoWriter::Impl {
   cv::VideoWriter writer;
   std::string path, temporary, codec;
   int width = 0, height = 0, frames = 0;
-  bool open = false;
+  bool open = false, faststart = false;
   ~Impl() {
     if (open) {
       writer.release();
@@ -122,19 +220,30 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   s.width = width, s.height = height;
   struct Attempt {
     std::string codec, path;
+    bool gstreamer = false;
   };
   std::vector<Attempt> attempts;
-  if (ext == ".mp4") attempts.push_back({"avc1", path});
-  attempts.push_back({"MJPG", fs::path(path).replace_extension(".avi").string()});
+  if (ext == ".mp4") {
+    attempts.push_back({"avc1", path, true});
+    attempts.push_back({"avc1", path, false});
+  }
+  attempts.push_back({"MJPG", fs::path(path).replace_extension(".avi").string(), false});
   for (const Attempt& a : attempts) {
     s.temporary = temporary_for(a.path);
-    const int fourcc = cv::VideoWriter::fourcc(a.codec[0], a.codec[1], a.codec[2], a.codec[3]);
     try {
-      s.writer.open(s.temporary, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height), true);
+      if (a.gstreamer) {
+        // A path the pipeline syntax cannot quote goes to the next attempt.
+        if (s.temporary.find_first_of("\"\\") == std::string::npos)
+          s.writer.open(gstreamer_pipeline(s.temporary, fps), cv::CAP_GSTREAMER, 0, fps,
+                        cv::Size(width, height), true);
+      } else {
+        const int fourcc = cv::VideoWriter::fourcc(a.codec[0], a.codec[1], a.codec[2], a.codec[3]);
+        s.writer.open(s.temporary, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height), true);
+      }
     } catch (const cv::Exception&) {
     }
     if (s.writer.isOpened()) {
-      s.codec = a.codec, s.path = a.path, s.open = true;
+      s.codec = a.codec, s.path = a.path, s.open = true, s.faststart = a.gstreamer;
       return;
     }
     std::error_code ec;
@@ -175,6 +284,7 @@ void VideoWriter::close() {
 }
 
 const std::string& VideoWriter::codec() const { return impl_->codec; }
+bool VideoWriter::faststart() const { return impl_->faststart; }
 const std::string& VideoWriter::path() const { return impl_->path; }
 int VideoWriter::frames() const { return impl_->frames; }
 

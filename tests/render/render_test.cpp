@@ -13,6 +13,7 @@
 #include "rpb/render/renderer.h"
 #include "rpb/render/video.h"
 #include "rpb/worlds/map_file.h"
+#include "rpb/worlds/rng.h"
 
 namespace rpb::render {
 namespace {
@@ -137,8 +138,8 @@ TEST(Film, FramesFollowTheSimulationClock) {
   const std::string frames = temp("frames-a");
   fs::remove_all(frames);
   const VideoResult r = film_dst("dst.mp4", frames);
-  // Each episode: one action of 0.25 s at 20 fps = 5 frames, then 0.5 s held = 10 frames.
-  EXPECT_EQ(r.frames, 2 * (5 + 10));
+  // Each episode: one action of 0.25 s at 20 fps = 5 frames, then 1.5 s held = 30 frames.
+  EXPECT_EQ(r.frames, 2 * (5 + 30));
   EXPECT_EQ(probe_video(r.path).frames, r.frames);
   EXPECT_EQ(std::distance(fs::directory_iterator(frames), fs::directory_iterator{}), r.frames);
 }
@@ -154,11 +155,196 @@ TEST(Film, SameSeedGivesTheSameFrames) {
   fs::remove_all(b);
   film_dst("b.mp4", a);
   film_dst("c.mp4", b);
-  for (const char* f : {"frame-000000.png", "frame-000003.png", "frame-000017.png"})
+  for (const char* f : {"frame-000000.png", "frame-000003.png", "frame-000037.png"})
     EXPECT_EQ(bytes((fs::path(a) / f).string()), bytes((fs::path(b) / f).string())) << f;
   // The agent moves between frames: the first frames of an action differ.
   EXPECT_NE(bytes((fs::path(a) / "frame-000000.png").string()),
             bytes((fs::path(a) / "frame-000003.png").string()));
+}
+
+// A hand-made scene: unlit (glowing) pure red box on a pure blue floor with blue lines.
+DrawList red_box_on_blue(double yaw) {
+  DrawList list{.rows = 5, .cols = 5, .ground = {0, 0, 1}, .grid_lines = {0, 0, 1}};
+  list.items.push_back({.shape = Shape::kBox,
+                        .kind = BodyKind::kObstacle,
+                        .x = 2,
+                        .y = 2,
+                        .z = 0.25,
+                        .sx = 1.5,
+                        .sy = 1.5,
+                        .sz = 0.5,
+                        .yaw = yaw,
+                        .colour = {1, 0, 0},
+                        .top = {1, 0, 0},
+                        .glow = 1});
+  return list;
+}
+
+int mixed_pixels(const Image& image) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      n += p[0] > 25 && p[0] < 230 && p[2] > 25 && p[1] < 12;  // part red box, part blue floor (no green)
+    }
+  return n;
+}
+
+TEST(Renderer, MultisamplingGivesEdgesIntermediateColours) {
+  const DrawList list = red_box_on_blue(30);
+  const Camera cam = top_view(5, 5, 320, 240);
+  Renderer plain(320, 240, 5, 5, {.samples = 1});
+  const int hard = mixed_pixels(plain.draw(list, cam));
+  Renderer smooth(320, 240, 5, 5, {.samples = 4});
+  EXPECT_EQ(smooth.samples(), 4);
+  const int soft = mixed_pixels(smooth.draw(list, cam));
+  // Without multisampling a pixel is box or floor; with it, the tilted edges blend (their
+  // length is about 4 x 1.5 m x 38 px/m = 230 px, about half of them partly covered).
+  EXPECT_EQ(hard, 0);
+  EXPECT_GT(soft, 100);
+}
+
+TEST(Renderer, TheLightCastsShadowsAwayFromIt) {
+  // A 1 m tall box at (2, 2) under the light from kLightDirection: the floor 0.9 m along the
+  // light's path beyond the box (at height 0.9 m of the box, the ray lands past its footprint)
+  // is in shadow; the same distance on the lit side is not.
+  DrawList list{.rows = 5, .cols = 5, .ground = {0.8f, 0.8f, 0.8f}, .grid_lines = {0.8f, 0.8f, 0.8f}};
+  list.items.push_back({.shape = Shape::kBox,
+                        .x = 2,
+                        .y = 2,
+                        .z = 0.5,
+                        .sx = 0.6,
+                        .sy = 0.6,
+                        .sz = 1,
+                        .colour = {1, 0, 0},
+                        .top = {1, 0, 0}});
+  const double lx = kLightDirection[0] / kLightDirection[2], ly = kLightDirection[1] / kLightDirection[2];
+  const double h = 0.9;
+  const Camera cam = top_view(5, 5, 320, 240);
+  Renderer renderer(320, 240, 5, 5);
+  const Image& image = renderer.draw(list, cam);
+  const Rgb shadow = at(image, cam.project(2 - lx * h, 2 - ly * h, 0));
+  const Rgb lit = at(image, cam.project(2 + lx * h, 2 + ly * h, 0));
+  EXPECT_LT(shadow.r + 40, lit.r);
+  EXPECT_NEAR(shadow.r, shadow.b, 3);  // the floor, darker, not the box
+  Renderer flat(320, 240, 5, 5, {.shadows = false});
+  const Image& unshadowed = flat.draw(list, cam);
+  EXPECT_NEAR(at(unshadowed, cam.project(2 - lx * h, 2 - ly * h, 0)).r, lit.r, 3);
+}
+
+TEST(Renderer, TopsAreShadedUnlikeSides) {
+  // The DST rock (drawn as walls): its top face and its south face differ in colour and brightness.
+  auto world = make_world({.name = "dst", .backend = Backend::kGrid});
+  world->reset(1);
+  DrawList list = extract_draw_list(world->snapshot());
+  const Camera cam = frame_world(list.rows, list.cols, 640, 480);
+  Renderer renderer(640, 480, list.rows, list.cols);
+  const Image& image = renderer.draw(list, cam);
+  // The wall box south of cell (x = 4, y = -1): its top at z = its height, its south face below.
+  const DrawItem* wall = nullptr;
+  for (const DrawItem& it : list.items)
+    if (it.kind == BodyKind::kWall && it.sx > 5) wall = &it;  // the south wall, one long box
+  ASSERT_NE(wall, nullptr);
+  const Rgb top = at(image, cam.project(wall->x, wall->y, wall->z + wall->sz / 2));
+  const Rgb side = at(image, cam.project(wall->x, wall->y - wall->sy / 2, wall->z));
+  EXPECT_GT(std::abs(top.r - side.r) + std::abs(top.g - side.g) + std::abs(top.b - side.b), 60);
+}
+
+TEST(Renderer, TheAgentIsVisibleInEveryFrameOfAnEpisode) {
+  // A random walk in SAR, among its 1 m obstacles, fires and victims, from the oblique camera:
+  // the agent's blue or its outline shows within its projected radius in every frame.
+  auto world = make_world({.name = "sar", .backend = Backend::kGrid});
+  world->reset(5);
+  const Layout& layout = world->layout();
+  const Camera cam = frame_world(layout.rows, layout.cols, 320, 240, 0.2);
+  Renderer renderer(320, 240, layout.rows, layout.cols);
+  Rng rng(9);
+  int frames = 0;
+  for (bool done = false; !done && frames < 300; ++frames) {
+    DrawList list = extract_draw_list(world->snapshot());
+    mark_occluders(
+        list, [&](double x, double y, double z) { return cam.project(x, y, z); }, cam.eye);
+    const DrawItem* agent = find_agent(list);
+    ASSERT_NE(agent, nullptr);
+    const Image& image = renderer.draw(list, cam);
+    const Eigen::Vector2d c = cam.project(agent->x, agent->y, agent->z);
+    const double r = (cam.project(agent->x + 0.4, agent->y, agent->z) - c).norm();
+    int seen = 0;
+    for (int y = static_cast<int>(c.y() - r); y <= static_cast<int>(c.y() + r); ++y)
+      for (int x = static_cast<int>(c.x() - r); x <= static_cast<int>(c.x() + r); ++x) {
+        if (x < 0 || y < 0 || x >= 320 || y >= 240) continue;
+        const std::uint8_t* p = image.pixel(x, y);
+        const bool blue = p[2] > 120 && p[2] > p[0] + 60;
+        const bool outline = p[0] > 220 && p[1] > 220 && p[2] > 90 && p[2] < 200;
+        seen += blue || outline;
+      }
+    EXPECT_GT(seen, 12) << "frame " << frames;
+    const StepResult step = world->step(static_cast<int>(rng.below(4)));
+    done = step.terminated || step.truncated;
+  }
+  EXPECT_GT(frames, 10);
+}
+
+TEST(Hud, LabelsNeverOverlapAndStayInTheFrame) {
+  // The DST treasures' values from the oblique camera, where they crowd; plus the agent's box.
+  auto world = make_world({.name = "dst", .backend = Backend::kGrid});
+  world->reset(1);
+  const DrawList list = extract_draw_list(world->snapshot());
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{320, 240}, std::pair{1280, 720}}) {
+    const Camera cam = frame_world(list.rows, list.cols, w, h, 0.2);
+    std::vector<PixelLabel> labels;
+    for (const SceneLabel& l : list.labels) {
+      const Eigen::Vector2d p = cam.project(l.x, l.y, l.z);
+      labels.push_back({l.text, static_cast<int>(p.x()), static_cast<int>(p.y())});
+    }
+    const Eigen::Vector2d a = cam.project(0, 10, 0.3);
+    const std::vector<PixelBox> avoid = {{static_cast<int>(a.x()) - 10, static_cast<int>(a.y()) - 10,
+                                          static_cast<int>(a.x()) + 10, static_cast<int>(a.y()) + 10}};
+    const std::vector<PixelBox> boxes = place_labels(labels, avoid, w, h, 5);
+    ASSERT_EQ(boxes.size(), labels.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      EXPECT_GE(boxes[i].x0, 0);
+      EXPECT_LE(boxes[i].x1, w);
+      EXPECT_GE(boxes[i].y0, hud_band_height(h, 5));
+      EXPECT_LE(boxes[i].y1, h);
+      EXPECT_FALSE(boxes[i].overlaps(avoid[0])) << labels[i].text;
+      for (std::size_t j = i + 1; j < boxes.size(); ++j)
+        EXPECT_FALSE(boxes[i].overlaps(boxes[j]))
+            << labels[i].text << " and " << labels[j].text << " at " << w;
+    }
+  }
+}
+
+TEST(Hud, AnAttackFlashesTheFrameEdge) {
+  Image image = solid(320, 240, 128);
+  draw_hud(image, {.flash = 1.0f});
+  const std::uint8_t* edge = image.pixel(1, 120);
+  EXPECT_GT(edge[0], 180);
+  EXPECT_LT(edge[1], 80);
+  EXPECT_EQ(image.pixel(160, 120)[0], 128);  // the middle untouched
+}
+
+TEST(Film, SideBySidePanelsShareOneVideoAndOneClock) {
+  // Two scripted policies on DST: straight south (1 action) and east then south (2+ actions).
+  auto a = make_world({.name = "dst", .backend = Backend::kGrid});
+  auto b = make_world({.name = "dst", .backend = Backend::kGrid});
+  const EpisodeJob south{.policy = [](int, Rng&) { return static_cast<int>(kSouth); },
+                         .preference = Vector{{0.5, 0.5}},
+                         .seed = 3};
+  int calls = 0;
+  const EpisodeJob east_then_south{
+      .policy = [&calls](int, Rng&) { return static_cast<int>(calls++ == 0 ? kEast : kSouth); },
+      .preference = Vector{{0.5, 0.5}},
+      .seed = 3};
+  const VideoResult r = film_side_by_side({a.get(), b.get()}, {south, east_then_south},
+                                          {.width = 640, .height = 240, .fps = 20, .out = temp("pair.mp4")});
+  EXPECT_EQ(r.width, 640);
+  const VideoInfo info = probe_video(r.path);
+  EXPECT_EQ(info.width, 640);
+  EXPECT_EQ(info.height, 240);
+  // The longer panel sets the length: (1, 0) east, then south down column 1 to its treasure at
+  // row 2 (value 2): 3 actions = 15 frames, then 1.5 s held = 30.
+  EXPECT_EQ(info.frames, 15 + 30);
 }
 
 }  // namespace

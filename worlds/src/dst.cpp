@@ -44,6 +44,7 @@ WorldDefinition deep_sea(std::string name, std::string title) {
       .look = {.ground = {0.55f, 0.72f, 0.88f},
                .grid_lines = {0.40f, 0.55f, 0.72f},
                .walls = {0.33f, 0.29f, 0.26f},
+               .wall_tops = Rgb{0.74f, 0.64f, 0.46f},
                .solids = BodyKind::kWall},
       .paper_programme = false,
   });

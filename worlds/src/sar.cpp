@@ -51,6 +51,7 @@ void SarRules::describe(const Model& m, const State& s, std::vector<Body>& items
     body.status = (s.rescued & bit)   ? BodyStatus::kRescued
                   : (s.waiting & bit) ? BodyStatus::kPresent
                                       : BodyStatus::kDead;
+    if (s.waiting & bit) body.deadline = s.death[v];
   }
 }
 

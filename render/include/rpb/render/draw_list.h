@@ -6,9 +6,12 @@
 // boxes, rock dark boxes, fires orange-red cylinders, victims purple cylinders (green and small
 // when rescued, dark and lying down when dead), treasures golden chests with their value as a
 // label, gold a yellow sphere, the gem a cyan sphere (hidden once carried), enemy zones red discs
-// with a dark red enemy on them, home a green pad, the agent a blue sphere.
+// with a dark red enemy on them, home a green pad, the agent a blue sphere. The parts, top colours
+// and heights of the looks come from the same table.
 #pragma once
 
+#include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,13 +28,22 @@ struct Colour {
 /// The shapes the GL backend can draw, each of unit size centred at the origin (kinds.h).
 using ::rpb::Shape;
 
-/// One thing to draw; position is the centre and size the full extent along x, y, z, in metres.
+/// One thing to draw; position is the centre and size the full extent along x, y, z, in metres,
+/// before the turn: tipped `tilt` degrees about its own x axis, then turned `yaw` degrees about the
+/// vertical. `top` colours its upward faces; `glow` mixes its own unlit colour in (0: lit, 1:
+/// unlit); `alpha` < 1 draws it see-through (a body that hides the agent, mark_occluders).
 struct DrawItem {
   Shape shape = Shape::kBox;
   BodyKind kind = BodyKind::kWall;
   double x = 0, y = 0, z = 0;
   double sx = 1, sy = 1, sz = 1;
+  double yaw = 0, tilt = 0;
   Colour colour;
+  Colour top;
+  float glow = 0;
+  float alpha = 1;
+  bool agent = false;        ///< The agent's own body (outlined through whatever hides it).
+  bool rides_agent = false;  ///< Carried on the agent's back: drawn after its outline, never see-through.
   bool operator==(const DrawItem&) const = default;
 };
 
@@ -54,7 +66,18 @@ struct DrawList {
 /// The colour of a kind of body in a given status.
 Colour colour_of(BodyKind kind, BodyStatus status, const std::string& world);
 
-/// Turns a snapshot into draw data.
+/// Turns a snapshot into draw data: each body's main shape, then its parts (kinds.h), carried
+/// resources riding on the agent.
 DrawList extract_draw_list(const Snapshot& snapshot);
+
+/// The agent's item in a list, or nullptr.
+const DrawItem* find_agent(const DrawList& list);
+
+/// Makes see-through (alpha `alpha`) every raised item that stands between `eye` and the agent
+/// on the screen: its projected box overlaps the agent's and its centre is nearer the eye. `project`
+/// maps a scene point to a pixel; `eye` is the camera's position (for a top view, high above).
+/// Returns how many items were changed.
+int mark_occluders(DrawList& list, const std::function<Eigen::Vector2d(double, double, double)>& project,
+                   const Eigen::Vector3d& eye, float alpha = 0.35f);
 
 }  // namespace rpb::render

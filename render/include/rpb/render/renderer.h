@@ -1,6 +1,9 @@
 // The OpenGL backend: an offscreen OSMesa context (software, headless) that draws a DrawList
-// through a Camera into an RGB image. Meshes and the ground are uploaded once per renderer; a
-// frame only sets per-item uniforms. (The implementation is the only code that includes OSMesa.)
+// through a Camera into an RGB image: multisampled, lit by one directional light with a shadow
+// map, see-through items drawn after the solid ones, and the agent outlined through whatever
+// hides it (docs/rendering.md, "The picture"). Meshes and the ground are uploaded once per
+// renderer; a frame only sets per-item uniforms. (The implementation is the only code that
+// includes OSMesa.)
 #pragma once
 
 #include <cstdint>
@@ -30,11 +33,25 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The direction towards the scene's light (from the south-west, high up); not normalised.
+inline constexpr double kLightDirection[3] = {-0.45, -0.75, 1.0};
+
+/// The colour of the agent's outline, each channel in [0, 1].
+inline constexpr float kOutlineColour[3] = {1.0f, 1.0f, 0.55f};
+
+/// What the backend does beyond plain drawing.
+struct RenderSettings {
+  int samples = 4;            ///< Multisampling: 4 (anti-aliased edges) or 1 (none).
+  bool shadows = true;        ///< A shadow map for the light.
+  int shadow_size = 1024;     ///< The shadow map's side, texels.
+  bool agent_outline = true;  ///< The agent outlined and seen through what hides it.
+};
+
 /// Draws scenes offscreen at a fixed size.
 class Renderer {
  public:
   /// Creates the OSMesa context and uploads the meshes for rows x cols worlds; throws RenderError.
-  Renderer(int width, int height, int rows, int cols);
+  Renderer(int width, int height, int rows, int cols, const RenderSettings& settings = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -44,6 +61,9 @@ class Renderer {
 
   /// The GL renderer's name (llvmpipe for Mesa's software rasteriser).
   std::string gl_renderer() const;
+
+  /// The samples per pixel in use (4 asked for; fewer where the driver offers fewer).
+  int samples() const;
 
  private:
   struct Impl;

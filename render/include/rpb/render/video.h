@@ -1,10 +1,12 @@
-// The writer: HUD text drawn onto frames, PNG frames, and videos through OpenCV's VideoWriter
-// (FFmpeg backend): H.264 in MP4 ("avc1", what browsers and common players open), falling back to
+// The writer: HUD text drawn onto frames, PNG frames, and videos through OpenCV's VideoWriter:
+// H.264 in MP4 ("avc1", what browsers and common players open) through GStreamer (faststart, a
+// keyframe every second, BT.601 colour tags), else through FFmpeg (moov last), falling back to
 // Motion-JPEG in AVI when no H.264 encoder opens. A video is written to a temporary file and
 // renamed into place when closed, so a failed or interrupted render leaves no half-made video.
 // (The implementation is the only code that includes OpenCV.)
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -20,18 +22,37 @@ class VideoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Text placed at a pixel (its baseline's left end).
+/// A scene label: its text is centred above the anchor pixel, or moved nearby where it would
+/// cover another label or something the HUD must not hide (the agent).
 struct PixelLabel {
   std::string text;
-  int x = 0;
-  int y = 0;
+  int x = 0;  ///< The anchor, pixels from the left.
+  int y = 0;  ///< The anchor, pixels from the top.
 };
 
-/// The heads-up display of a frame: lines at the top left, and labels in the scene.
+/// A rectangle of pixels: x0 <= x < x1, y0 <= y < y1.
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const PixelBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+/// The heads-up display of a frame: lines at the top left on a dark band, labels in the scene,
+/// and a coloured flash around the frame's edge (an attack).
 struct Hud {
   std::vector<std::string> lines;
   std::vector<PixelLabel> labels;
+  std::vector<PixelBox> avoid;  ///< Where labels must not go (the agent on screen).
+  float flash = 0;              ///< The flash's strength, 0 (none) to 1.
+  std::uint8_t flash_rgb[3] = {230, 30, 30};
 };
+
+/// The height in pixels of the HUD's band of `lines` lines on a frame `height` pixels high.
+int hud_band_height(int height, int lines);
+
+/// Where draw_hud puts each label's plate (in the order given): inside the frame and below the
+/// band of `lines` lines where it can be, no two overlapping, none over an `avoid` box.
+std::vector<PixelBox> place_labels(const std::vector<PixelLabel>& labels, const std::vector<PixelBox>& avoid,
+                                   int width, int height, int lines);
 
 /// Draws the HUD onto an image in place.
 void draw_hud(Image& image, const Hud& hud);
@@ -47,9 +68,9 @@ void write_png(const std::string& path, const Image& image);
 /// A video file being written.
 class VideoWriter {
  public:
-  /// Opens `path` for width x height frames at `fps`. A path ending in .mp4 tries H.264 first and
-  /// falls back to MJPG in a file whose extension becomes .avi; one ending in .avi writes MJPG.
-  /// Throws VideoError.
+  /// Opens `path` for width x height frames at `fps`. A path ending in .mp4 tries H.264 first
+  /// (GStreamer, then FFmpeg) and falls back to MJPG in a file whose extension becomes .avi; one ending in
+  /// .avi writes MJPG. Throws VideoError.
   VideoWriter(const std::string& path, int width, int height, double fps);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
@@ -62,6 +83,9 @@ class VideoWriter {
 
   /// The codec in use: "avc1" or "MJPG".
   const std::string& codec() const;
+  /// Whether the file is written through GStreamer: moov first (faststart), a keyframe every
+  /// second, BT.601 colour tags. False on the FFmpeg fallbacks.
+  bool faststart() const;
   /// The path the video lands at (the requested one, or its .avi twin after a fallback).
   const std::string& path() const;
   /// Frames written so far.

@@ -35,8 +35,11 @@ enum class BodyStatus : std::uint8_t { kPresent, kRescued, kDead, kTaken };
 /// The number of BodyStatus values.
 inline constexpr int kBodyStatusCount = 4;
 
-/// The unit shapes a renderer draws, centred at the origin.
-enum class Shape : std::uint8_t { kBox, kSphere, kCylinder };
+/// The unit shapes a renderer draws, centred at the origin (a cone's apex points up).
+enum class Shape : std::uint8_t { kBox, kSphere, kCylinder, kCone };
+
+/// The number of Shape values.
+inline constexpr int kShapeCount = 4;
 
 /// A colour, each channel in [0, 1].
 struct Rgb {
@@ -44,9 +47,23 @@ struct Rgb {
   bool operator==(const Rgb&) const = default;
 };
 
+/// One more piece of a look, drawn with the body: a unit shape of full size (sx, sy, sz) metres
+/// whose centre sits (x, y, z) metres from the body's footing (its x, y on the floor; for a look
+/// `on_agent`, from the agent's centre), turned `yaw` degrees about the vertical after being
+/// tipped `tilt` degrees about its own x axis (90: a standing cylinder lies along y).
+struct Part {
+  Shape shape = Shape::kBox;
+  double sx = 1, sy = 1, sz = 1;
+  double x = 0, y = 0, z = 0.5;
+  double yaw = 0, tilt = 0;
+  Rgb colour;
+  float glow = 0;  ///< 0: lit by the scene's light; 1: its own colour, unlit (flames, markers).
+};
+
 /// How a body is drawn: its shape, its full size along x, y, z and the height of its centre
 /// (metres), and its colour. A body `sized_by_body` takes its size and height from the snapshot
-/// (walls, obstacles, the agent); a hidden look is not drawn (a resource being carried).
+/// (walls, obstacles, the agent); a hidden look is not drawn (a resource being carried, when the
+/// look says nothing else). The optional fields say more where a plain shape reads badly.
 struct Look {
   Shape shape = Shape::kBox;
   double sx = 1, sy = 1, sz = 1;
@@ -54,6 +71,12 @@ struct Look {
   Rgb colour;
   bool sized_by_body = false;
   bool hidden = false;
+  std::optional<Rgb> top;       ///< The colour of its upward faces, when unlike its sides.
+  double height = 0;            ///< When > 0: the drawn height of a body sized by the snapshot, metres.
+  double yaw = 0, tilt = 0;     ///< Its main shape's turn and tip, degrees (as Part's).
+  float glow = 0;               ///< As Part's.
+  std::span<const Part> parts;  ///< Further pieces drawn with it.
+  bool on_agent = false;        ///< Drawn riding on the agent (a carried resource): parts from its centre.
 };
 
 /// One kind of object a map can hold.
@@ -68,6 +91,9 @@ struct KindInfo {
   BodyKind body;                             ///< The body it becomes in a scene.
   std::array<Look, kBodyStatusCount> looks;  ///< Its look in each status.
   std::optional<Look> zone;                  ///< A flat zone drawn under it (an enemy's).
+  /// What each status is called where a HUD counts them ("waiting", "rescued", "dead",
+  /// "carried"); empty where the status says nothing worth showing.
+  std::array<std::string_view, kBodyStatusCount> status_words{};
 };
 
 /// Every kind, in ItemKind order.

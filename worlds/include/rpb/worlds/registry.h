@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -31,6 +32,7 @@ struct WorldLook {
   Rgb ground{0.86f, 0.83f, 0.74f};        ///< The floor.
   Rgb grid_lines{0.62f, 0.59f, 0.52f};    ///< Lines between cells.
   Rgb walls{0.45f, 0.45f, 0.50f};         ///< The outer wall.
+  std::optional<Rgb> wall_tops;           ///< The wall's upward faces, when not the kinds table's.
   BodyKind solids = BodyKind::kObstacle;  ///< The body a solid cell becomes (kWall: drawn like the walls).
   bool home_pad = false;                  ///< Draw a pad on the start cell (a home).
 };

@@ -82,7 +82,8 @@ struct SarRules {
     return out;
   }
 
-  /// Marks victims rescued or dead in the snapshot's item bodies.
+  /// Marks victims rescued or dead in the snapshot's item bodies, and gives each waiting victim
+  /// its death time as the body's deadline.
   static void describe(const Model& model, const State& state, std::vector<Body>& items);
 
   /// Planning states: the sets of waiting victims.

@@ -84,6 +84,9 @@ struct Body {
   double value = 0.0;   ///< Treasure value; 0 for other kinds.
   bool moving = false;  ///< Whether the body moves during an episode.
   int item = -1;  ///< The layout item it is (index into Layout::items); -1 for walls, solids, home, agent.
+  /// The action count of the episode at which the body is lost unless reached first (a waiting
+  /// victim's death: it dies on that action); -1 when none.
+  std::int64_t deadline = -1;
   bool operator==(const Body&) const = default;
 };
 
