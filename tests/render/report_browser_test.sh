@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The experiment report (scripts/report.py, docs/rendering.md "Reports") opened in headless
+# Chromium: every image decodes (naturalWidth > 0), every video reaches readyState >= 2 with a
+# positive duration, and the console shows no error. The report is built from a copy of a
+# documented experiment folder (docs/results/paper-grid), one world, two algorithms briefly trained.
+# Usage: report_browser_test.sh RPB_EXE SOURCE_DIR
+set -euo pipefail
+rpb=$1
+src=$2
+command -v chromium >/dev/null || { echo "chromium is not installed"; exit 1; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+cp -r "$src/docs/results/paper-grid" "$dir/exp"
+/usr/bin/python3 "$src/scripts/report.py" "$dir/exp" --out "$dir/exp/report" --rpb "$rpb" --worlds dst \
+  --algorithms sql,rpb --train-episodes 60 --size 320x240
+
+# A folder that is no experiment's: one line, non-zero exit, no page.
+if /usr/bin/python3 "$src/scripts/report.py" "$dir" --out "$dir/none" --rpb "$rpb" 2>"$dir/err"; then
+  fail "a folder without plan.json was accepted"
+fi
+[ "$(wc -l <"$dir/err")" -eq 1 ] || fail "expected one error line, got: $(cat "$dir/err")"
+[ ! -e "$dir/none/index.html" ] || fail "a page was written for a bad folder"
+
+page="$dir/exp/report/index.html"
+[ -s "$page" ] || fail "no page"
+# The check runs in the page: the script is added to a copy beside it, so the videos' relative
+# paths still hold.
+python3 - "$page" "$dir/exp/report/check.html" <<'PY'
+import sys
+page = open(sys.argv[1]).read()
+probe = """<script>
+window.__errors = [];
+window.addEventListener('error', e => window.__errors.push('error: ' + (e.message || (e.target && (e.target.src || e.target.tagName)))), true);
+const origError = console.error;
+console.error = (...a) => { window.__errors.push('console: ' + a.join(' ')); origError(...a); };
+window.addEventListener('load', () => {
+  const imgs = [...document.images], vids = [...document.querySelectorAll('video')];
+  const verdict = () => {
+    const badImg = imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.alt);
+    const badVid = vids.filter(v => !(v.readyState >= 2 && v.duration > 0)).map(v => v.src.split('/').pop() + ':' + v.readyState);
+    document.body.setAttribute('data-check', JSON.stringify({images: imgs.length, videos: vids.length, badImg, badVid, errors: window.__errors}));
+  };
+  let waiting = vids.length;
+  if (!waiting) verdict();
+  vids.forEach(v => {
+    const done = () => { if (--waiting === 0) verdict(); };
+    if (v.readyState >= 2) done(); else { v.addEventListener('loadeddata', done, {once: true}); v.addEventListener('error', done, {once: true}); }
+    v.load();
+  });
+  setTimeout(verdict, 20000);
+});
+</script>"""
+open(sys.argv[2], "w").write(page.replace("<head>", "<head>" + probe, 1))
+PY
+timeout 120 chromium --headless=new --no-sandbox --disable-gpu --mute-audio --virtual-time-budget=30000 \
+  --enable-logging=stderr --v=0 --dump-dom "file://$dir/exp/report/check.html" >"$dir/dom" 2>"$dir/log" || true
+check=$(grep -o "data-check=\"[^\"]*\"" "$dir/dom" | head -1 | sed 's/^data-check="//; s/"$//; s/&quot;/"/g; s/&amp;/\&/g')
+[ -n "$check" ] || fail "the page's check did not run: $(tail -3 "$dir/log")"
+echo "check: $check"
+python3 - "$check" <<'PY' || exit 1
+import json, sys
+c = json.loads(sys.argv[1])
+ok = c["images"] >= 5 and c["videos"] == 2 and not c["badImg"] and not c["badVid"] and not c["errors"]
+if not ok:
+    print("FAIL:", c)
+sys.exit(0 if ok else 1)
+PY
+# Console errors the page's own hooks cannot see (a failed resource load, a script error).
+if grep -E 'CONSOLE.*(Uncaught|Error|Failed)' "$dir/log"; then fail "console errors"; fi
+echo "ok"
