@@ -208,7 +208,7 @@ int execute(const RenderArgs& a) {
   if (r.path != a.out)
     std::fprintf(stderr, "rpb render: no H.264 encoder opened; wrote Motion-JPEG to %s instead\n",
                  r.path.c_str());
-  else if (!r.faststart)
+  else if (r.codec == "avc1" && !r.faststart)
     std::fprintf(stderr, "rpb render: GStreamer's H.264 writer did not open; the MP4 is not faststart\n");
   std::printf("wrote %s (%s%s, %d frames, %dx%d at %g fps) in %.2f s: %.0f frames/s [%s]\n", r.path.c_str(),
               r.codec.c_str(), r.faststart ? ", faststart" : "", r.frames, r.width, r.height, a.fps,

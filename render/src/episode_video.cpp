@@ -212,7 +212,7 @@ class Film {
     if (r.events & kEventAttack) last_attack_ = clock_;
     done_ = r.terminated || r.truncated;
     if (r.terminated)
-      end_ = fmt::format("END: terminated at step {} (the task's end)", step_);
+      end_ = fmt::format("END: terminated at step {}", step_);
     else if (r.truncated)
       end_ = fmt::format("END: truncated at the step limit {}", spec_.step_limit);
   }
@@ -331,6 +331,7 @@ VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vect
       throw VideoError(fmt::format("cannot create frames folder '{}': {}", vs.frames_dir, ec.message()));
   }
   std::vector<std::unique_ptr<Film>> films;
+  films.reserve(jobs.size());
   for (int i = 0; i < n; ++i)
     films.push_back(std::make_unique<Film>(*worlds[static_cast<std::size_t>(i)],
                                            jobs[static_cast<std::size_t>(i)], vs, panel_width));

@@ -22,7 +22,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr float kOutlineScale = 1.32f;  // the outline's sphere against the agent's
 constexpr float kXrayAlpha = 0.6f;      // the agent's opacity where something hides it
 
-const char* kVertexShader = R"(#version 330 core
+constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 uniform mat4 mvp;
@@ -40,7 +40,7 @@ void main() {
 // Hemisphere ambient plus one directional light, shadowed through the shadow map (its linear
 // filter on a depth comparison gives 2x2 percentage-closer filtering); upward
 // faces take the top colour; glow mixes in the unlit colour.
-const char* kFragmentShader = R"(#version 330 core
+constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 world_normal;
 in vec4 light_position;
 uniform vec3 colour;
@@ -64,12 +64,12 @@ void main() {
   fragment = vec4(mix(base * shade, base, glow), alpha);
 })";
 
-const char* kDepthVertexShader = R"(#version 330 core
+constexpr const char* kDepthVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 mvp;
 void main() { gl_Position = mvp * vec4(position, 1.0); })";
 
-const char* kDepthFragmentShader = R"(#version 330 core
+constexpr const char* kDepthFragmentShader = R"(#version 330 core
 void main() {})";
 
 // Interleaved position + normal triangles of the unit shapes, centred at the origin.
