@@ -16,7 +16,9 @@ add_executable(rpb_tests
   learning/rpb_test.cpp
   learning/sql_test.cpp
   learning/world_batch_test.cpp
+  physics/planar_test.cpp
   physics/scene_test.cpp
+  worlds/force_test.cpp
   worlds/agreement_test.cpp
   worlds/determinism_test.cpp
   worlds/dst_test.cpp

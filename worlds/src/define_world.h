@@ -120,6 +120,8 @@ WorldDefinition define_world(WorldDefinition definition) {
     const bool draw_start = d.random_start && !options.fixed_start;
     if (options.backend == Backend::kGrid)
       return std::make_unique<Environment<Rules, GridMotion>>(d, options, std::move(layout), draw_start);
+    if (options.physics.dynamics == Dynamics::kForce)
+      return std::make_unique<Environment<Rules, ForceMotion>>(d, options, std::move(layout), draw_start);
     return std::make_unique<Environment<Rules, BulletMotion>>(d, options, std::move(layout), draw_start);
   };
   definition.planning = [](const Layout& layout) -> std::unique_ptr<PlanningModel> {

@@ -30,6 +30,7 @@ class Environment final : public World {
         motion_(options.physics),
         random_start_(random_start) {
     motion_.load(layout_);
+    physics_ = options_.physics;
   }
   // Motions and models point into the layouts held here.
   Environment(const Environment&) = delete;
@@ -43,6 +44,7 @@ class Environment final : public World {
     episode_events_ = 0;
     if (seed) {
       rng_.seed(*seed);
+      motion_.seed(derive_seed(*seed, kMotionNoiseStream));
       episode_ = 0;
       Layout fresh = options_.random_layout ? random_layout(base_, relocation_, rng_) : base_;
       if (random_start_) fresh.start = random_start(fresh, rng_);
@@ -54,6 +56,12 @@ class Environment final : public World {
       if (moved != layout_) episode_events_ |= kEventRelocation;
       set_layout(std::move(moved));
     }
+    if (seed) {
+      physics_ = options_.physics;
+      if (!options_.drift.empty()) motion_.set_physics(physics_);
+    } else if (drift(episode_)) {
+      episode_events_ |= kEventDrift;
+    }
     ++episode_;
     step_ = 0;
     running_ = true;
@@ -61,7 +69,7 @@ class Environment final : public World {
     state_ = Rules::begin(model_, rng_);
     before_ = state_;
     samples_.clear();
-    return Rules::start_state(model_, state_, layout_.start);
+    return with_velocity(Rules::start_state(model_, state_, layout_.start));
   }
 
   StepResult step(int action) override { return advance(action, nullptr); }
@@ -87,7 +95,14 @@ class Environment final : public World {
     s.name = d.name;
     s.version = d.version;
     s.objectives = d.objectives;
+    s.state_count *= Motion::velocity_classes(options_.physics);  // motion_ is built after spec_
     return s;
+  }
+
+  // The rules' state with the motion's velocity class (docs/worlds.md, "Force dynamics"); the
+  // rules' state itself where the motion has no velocity classes.
+  int with_velocity(int state) const {
+    return state * Motion::velocity_classes(options_.physics) + motion_.velocity_class();
   }
 
   StepResult advance(int action, const TickObserver* observer) {
@@ -111,7 +126,7 @@ class Environment final : public World {
     const Outcome out = Rules::step(model_, state_, move, step_, chance);
     if (out.teleport >= 0) motion_.place(out.teleport, step_);
     assert(out.reward.allFinite() && "reward is not finite");
-    StepResult result{.state = out.state,
+    StepResult result{.state = with_velocity(out.state),
                       .reward = out.reward,
                       .terminated = out.terminated,
                       .truncated = !out.terminated && step_ >= spec_.step_limit,
@@ -177,6 +192,36 @@ class Environment final : public World {
     return snap;
   }
 
+  // Draws the drifting parameters whose time has come after `episodes` episodes; true when any did.
+  bool drift(std::int64_t episodes) {
+    bool drew = false;
+    for (const Drift& d : options_.drift) {
+      if (episodes == 0 || episodes % d.every_episodes != 0) continue;
+      const double v = d.low + (d.high - d.low) * rng_.uniform();
+      ForceSettings& f = physics_.force;
+      switch (d.parameter) {
+        case DriftParameter::kFriction:
+          f.friction = v;
+          break;
+        case DriftParameter::kThrust:
+          f.thrust = v;
+          break;
+        case DriftParameter::kMass:
+          physics_.agent_mass = v;
+          break;
+        case DriftParameter::kCurrent:
+          f.current_per_depth = v;
+          break;
+        case DriftParameter::kThruster:
+          f.thruster[static_cast<std::size_t>(d.thruster)] = v;
+          break;
+      }
+      drew = true;
+    }
+    if (drew) motion_.set_physics(physics_);
+    return drew;
+  }
+
   void set_layout(Layout layout) {
     if (layout == layout_) return;
     layout_ = std::move(layout);
@@ -201,6 +246,9 @@ class Environment final : public World {
   std::int64_t step_ = 0;
   std::uint32_t episode_events_ = 0;
   bool running_ = false;
+  PhysicsSettings physics_;  // the physics in force now (drift changes it)
+  // The stream of the motion's noise under a seeded reset's seed (derive_seed, rng.h).
+  static constexpr std::uint64_t kMotionNoiseStream = 0x6d6f74696f6eULL;
 };
 
 }  // namespace rpb

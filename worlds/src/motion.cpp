@@ -1,5 +1,6 @@
 #include "motion.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rpb {
@@ -111,6 +112,109 @@ Move BulletMotion::move(int action, std::int64_t step, const TickObserver* obser
 Point BulletMotion::agent_position() const {
   const physics::Vec3 p = scene_->agent_position();
   return {p.x, p.y};
+}
+
+}  // namespace rpb
+
+namespace rpb {
+
+namespace {
+
+physics::DiscSettings disc_settings(const PhysicsSettings& s) {
+  return {.radius = s.agent_radius,
+          .mass = s.agent_mass,
+          .friction = s.force.friction,
+          .restitution = s.force.restitution};
+}
+
+}  // namespace
+
+ForceMotion::ForceMotion(const PhysicsSettings& settings)
+    : settings_(settings), disc_(disc_settings(settings)) {}
+
+void ForceMotion::set_physics(const PhysicsSettings& settings) {
+  settings_ = settings;
+  disc_.set_settings(disc_settings(settings));
+}
+
+void ForceMotion::load(const Layout& layout) {
+  layout_ = &layout;
+  // The outer wall as BulletMotion builds it (four slabs one cell thick), and the solid cells.
+  const double w = layout.cols, h = layout.rows;
+  std::vector<physics::Box2> boxes{{-1.5, -1.5, w + 0.5, -0.5},
+                                   {-1.5, h - 0.5, w + 0.5, h + 0.5},
+                                   {-1.5, -0.5, -0.5, h - 0.5},
+                                   {w - 0.5, -0.5, w + 0.5, h - 0.5}};
+  for (int c = 0; c < layout.cell_count(); ++c) {
+    if (!layout.is_solid(c)) continue;
+    const Point p = cell_center(layout, c);
+    boxes.push_back({p.x - 0.5, p.y - 0.5, p.x + 0.5, p.y + 0.5});
+  }
+  disc_.set_boxes(std::move(boxes));
+  centres_.clear();
+  moving_.clear();
+  for (std::size_t i = 0; i < layout.items.size(); ++i) {
+    centres_.push_back(cell_center(layout, layout.items[i].cell));
+    if (layout.items[i].moves()) moving_.push_back(static_cast<int>(i));
+  }
+}
+
+void ForceMotion::place(int cell, std::int64_t) {
+  cell_ = cell;
+  const Point p = cell_center(*layout_, cell);
+  disc_.place({p.x, p.y});
+}
+
+int ForceMotion::velocity_class() const {
+  if (!settings_.force.velocity_state) return 0;
+  const physics::Vec2 v = disc_.velocity();
+  if (std::hypot(v.x, v.y) < settings_.force.still_speed) return 0;
+  if (std::abs(v.x) >= std::abs(v.y)) return v.x > 0 ? 1 + kEast : 1 + kWest;
+  return v.y > 0 ? 1 + kNorth : 1 + kSouth;
+}
+
+std::uint64_t ForceMotion::overlaps(double time) const {
+  const double reach = settings_.agent_radius + settings_.sensor_radius;
+  const physics::Vec2 a = disc_.position();
+  std::uint64_t mask = 0;
+  for (std::size_t i = 0; i < centres_.size(); ++i) {
+    const Item& item = layout_->items[i];
+    const Point p = item.moves() ? item_position_at(*layout_, item, time) : centres_[i];
+    const double dx = a.x - p.x, dy = a.y - p.y;
+    if (dx * dx + dy * dy < reach * reach) mask |= std::uint64_t{1} << i;
+  }
+  return mask;
+}
+
+Move ForceMotion::move(int action, std::int64_t step, const TickObserver* observer) {
+  static constexpr double kAngle[kActionCount] = {0.0, 3.141592653589793, 1.5707963267948966,
+                                                  -1.5707963267948966};
+  const ForceSettings& f = settings_.force;
+  // Two draws per action, always in this order: the direction error, then the magnitude error.
+  const double angle = kAngle[action] + f.direction_noise * (2 * noise_.uniform() - 1);
+  const double thrust = f.thrust * f.thruster[static_cast<std::size_t>(action)] *
+                        (1 + f.magnitude_noise * (2 * noise_.uniform() - 1));
+  const physics::Vec2 force{thrust * std::cos(angle), thrust * std::sin(angle)};
+  const int from = cell_;
+  const int ticks = settings_.ticks_per_action;
+  const double dt = settings_.action_seconds / ticks;
+  const std::uint64_t initial = overlaps(static_cast<double>(step));
+  std::uint64_t during = 0;
+  int contacts = 0;
+  for (int i = 0; i < ticks; ++i) {
+    // The current flows east, its speed growing with the depth below the top row's centre.
+    const double depth = std::max(0.0, static_cast<double>(layout_->rows - 1) - disc_.position().y);
+    contacts += disc_.advance(force, dt, {f.current_per_depth * depth, 0.0});
+    if (i + 1 < ticks) during |= overlaps(static_cast<double>(step) + static_cast<double>(i + 1) / ticks);
+    if (observer) (*observer)(static_cast<double>(i + 1) / ticks, agent_position());
+  }
+  const std::uint64_t final_contacts = overlaps(static_cast<double>(step + 1));
+  cell_ = cell_at(*layout_, agent_position());
+  return {.from = from,
+          .cell = cell_,
+          .touched = final_contacts | (during & ~initial),
+          .free = true,
+          .collided = contacts > 0};
 }
 
 }  // namespace rpb

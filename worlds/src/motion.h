@@ -9,12 +9,21 @@
 // item_position_at; the new cell is read back from the pose by cell_at. An item counts as touched
 // when the agent overlaps it at the end of the action, or overlaps it during the action without
 // having overlapped it at the start.
+// ForceMotion is the force dynamics (docs/worlds.md, "Force dynamics"): the agent is a
+// physics::PlanarDisc among the same walls and obstacles; an action is a thrust in the action's
+// direction, with seeded noise in direction and magnitude, for `ticks_per_action` ticks; the
+// agent keeps its velocity between actions. Items are touched by the same rule, their overlap
+// volumes tested as circles of `sensor_radius`.
+// Every motion has `seed` (the noise stream, from each seeded reset), `set_physics` (drift; only
+// the force dynamics drifts) and `velocity_classes` (the factor the velocity class multiplies the
+// state count by; 1 where the state holds none).
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "rpb/physics/planar.h"
 #include "rpb/physics/scene.h"
 #include "rpb/worlds/rules.h"
 
@@ -25,6 +34,10 @@ class GridMotion {
  public:
   explicit GridMotion(const PhysicsSettings&) {}
   void load(const Layout& layout);
+  void seed(std::uint64_t) {}
+  void set_physics(const PhysicsSettings&) {}
+  static int velocity_classes(const PhysicsSettings&) { return 1; }
+  int velocity_class() const { return 0; }
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const { return cell_center(*layout_, cell_); }
@@ -45,6 +58,10 @@ class BulletMotion {
  public:
   explicit BulletMotion(const PhysicsSettings& settings) : settings_(settings) {}
   void load(const Layout& layout);
+  void seed(std::uint64_t) {}
+  void set_physics(const PhysicsSettings&) {}
+  static int velocity_classes(const PhysicsSettings&) { return 1; }
+  int velocity_class() const { return 0; }
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const;
@@ -59,6 +76,39 @@ class BulletMotion {
   const Layout* layout_ = nullptr;
   std::optional<physics::Scene> scene_;
   std::vector<int> moving_;  // indices of moving items (= their sensor indices)
+  int cell_ = 0;
+};
+
+/// The force dynamics.
+class ForceMotion {
+ public:
+  explicit ForceMotion(const PhysicsSettings& settings);
+  void load(const Layout& layout);
+  void seed(std::uint64_t seed) { noise_.seed(seed); }
+  /// Takes new physical settings (drift); the agent's position and velocity are kept.
+  void set_physics(const PhysicsSettings& settings);
+  static int velocity_classes(const PhysicsSettings& s) {
+    return s.force.velocity_state ? kVelocityClasses : 1;
+  }
+  /// 0 still, 1 + the action whose direction the velocity is closest to (east, west, north, south).
+  int velocity_class() const;
+  void place(int cell, std::int64_t step);
+  Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
+  Point agent_position() const { return {disc_.position().x, disc_.position().y}; }
+  Point item_position(const Item& item, std::int64_t step) const {
+    return item_position_at(*layout_, item, static_cast<double>(step));
+  }
+
+ private:
+  // The items the agent overlaps with hazards at `time` (actions since the episode began).
+  std::uint64_t overlaps(double time) const;
+
+  PhysicsSettings settings_;
+  const Layout* layout_ = nullptr;
+  physics::PlanarDisc disc_;
+  Rng noise_;
+  std::vector<Point> centres_;  // per item, its cell's centre (moving items: unused)
+  std::vector<int> moving_;     // indices of moving items
   int cell_ = 0;
 };
 

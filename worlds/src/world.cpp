@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "rpb/worlds/input.h"
@@ -36,6 +37,14 @@ std::optional<Backend> parse_backend(std::string_view name) {
 
 std::string_view backend_name(Backend backend) { return backend == Backend::kGrid ? "grid" : "bullet"; }
 
+std::optional<Dynamics> parse_dynamics(std::string_view name) {
+  if (name == "servo") return Dynamics::kServo;
+  if (name == "force") return Dynamics::kForce;
+  return std::nullopt;
+}
+
+std::string_view dynamics_name(Dynamics dynamics) { return dynamics == Dynamics::kForce ? "force" : "servo"; }
+
 std::optional<StateEncoding> parse_state_encoding(std::string_view name) {
   if (name == "markov") return StateEncoding::kMarkov;
   if (name == "paper") return StateEncoding::kPaper;
@@ -47,6 +56,8 @@ std::string_view state_encoding_name(StateEncoding encoding) {
 }
 
 namespace {
+
+constexpr double kMaxDirectionNoise = 1.5707963267948966;  // pi / 2: a thrust never points backwards
 
 void check_options(const WorldOptions& o) {
   const PhysicsSettings& p = o.physics;
@@ -61,6 +72,34 @@ void check_options(const WorldOptions& o) {
   if (!(p.agent_radius > 0.0 && p.agent_radius < 0.5) || !(p.sensor_radius > 0.0) ||
       !(p.agent_radius + p.sensor_radius < 1.0))
     throw std::invalid_argument("agent radius must be in (0, 0.5) m and agent + sensor radius below 1 m");
+  for (const Drift& d : o.drift) {
+    if (p.dynamics != Dynamics::kForce)
+      throw std::invalid_argument("physical drift needs the force dynamics");
+    if (d.every_episodes < 1) throw std::invalid_argument("a drift's interval must be at least one episode");
+    if (!std::isfinite(d.low) || !std::isfinite(d.high) || d.low > d.high)
+      throw std::invalid_argument("a drift's range must be finite, low <= high");
+    const bool positive = d.parameter == DriftParameter::kMass;
+    if (d.parameter != DriftParameter::kCurrent && (d.low < 0 || (positive && d.low <= 0)))
+      throw std::invalid_argument(
+          "a drift of mass must stay above 0, of friction, thrust or a thruster at or above 0");
+    if (d.parameter == DriftParameter::kThruster && (d.thruster < 0 || d.thruster >= kActionCount))
+      throw std::invalid_argument("a drifting thruster is 0 (east) to 3 (south)");
+  }
+  if (p.dynamics != Dynamics::kForce) return;
+  if (o.backend == Backend::kGrid) throw std::invalid_argument("force dynamics needs the bullet backend");
+  const ForceSettings& f = p.force;
+  auto finite_at_least = [](double v, double low) { return std::isfinite(v) && v >= low; };
+  if (!finite_at_least(f.thrust, 0) || !finite_at_least(f.friction, 0) || !finite_at_least(f.still_speed, 0))
+    throw std::invalid_argument("thrust, friction and still speed must be finite and not negative");
+  if (!std::isfinite(f.current_per_depth)) throw std::invalid_argument("the current must be finite");
+  for (const double t : f.thruster)
+    if (!finite_at_least(t, 0))
+      throw std::invalid_argument("thruster factors must be finite and not negative");
+  if (!(f.restitution >= 0 && f.restitution <= 1))
+    throw std::invalid_argument("restitution must be in [0, 1]");
+  if (!(f.direction_noise >= 0 && f.direction_noise <= kMaxDirectionNoise) ||
+      !(f.magnitude_noise >= 0 && f.magnitude_noise < 1))
+    throw std::invalid_argument("direction noise must be in [0, pi/2] rad and magnitude noise in [0, 1)");
 }
 
 }  // namespace

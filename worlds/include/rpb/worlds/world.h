@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -133,15 +134,48 @@ enum class Backend : std::uint8_t {
   kBullet,  ///< Physical model: a rigid body driven through a Bullet scene.
 };
 
+/// How an action moves the agent on the Bullet backend (docs/worlds.md, "Dynamics").
+enum class Dynamics : std::uint8_t {
+  kServo,  ///< Servoed to the neighbouring cell's centre within the action: the paper's MOMDPs.
+  kForce,  ///< A bounded thrust for the action's duration; momentum, friction and bounces.
+};
+
+/// Parses "servo" or "force"; nullopt for anything else.
+std::optional<Dynamics> parse_dynamics(std::string_view name);
+
+/// The name of a dynamics.
+std::string_view dynamics_name(Dynamics dynamics);
+
+/// The force dynamics' parameters (docs/worlds.md, "Force dynamics", gives each default's reason).
+struct ForceSettings {
+  double thrust = 16.0;   ///< Thrust of an action, newtons (16 N on 1 kg: 1 cell per action at full speed).
+  double friction = 4.0;  ///< Linear floor friction rate, 1/s: friction force = -mass * friction * velocity.
+  double restitution = 0.5;      ///< Rebound off walls and obstacles: normal speed after / before, in [0, 1].
+  double direction_noise = 0.1;  ///< Half-width of the uniform thrust-direction error, radians.
+  double magnitude_noise = 0.1;  ///< Half-width of the uniform relative thrust-magnitude error, in [0, 1).
+  double still_speed = 1.0;      ///< Below this speed the velocity class is "still", m/s.
+  bool velocity_state = true;    ///< The state holds the velocity class (still, E, W, N, S) besides the cell.
+  /// A floor current flowing east that grows with depth (the sea current of Deep Sea Treasure):
+  /// its speed is this times the depth below the top row's centre, m/s per metre; 0: none.
+  double current_per_depth = 0.0;
+  /// Per action (east, west, north, south), the factor its thruster's thrust is multiplied by.
+  std::array<double, 4> thruster = {1.0, 1.0, 1.0, 1.0};
+};
+
 /// Physical parameters of the Bullet backend (docs/worlds.md explains each choice).
 struct PhysicsSettings {
-  int ticks_per_action = 4;        ///< Fixed physics ticks per action.
-  double action_seconds = 0.25;    ///< Simulated duration of one action, seconds.
-  double agent_radius = 0.3;       ///< Agent sphere radius, metres.
-  double agent_mass = 1.0;         ///< Agent mass, kilograms.
-  double sensor_radius = 0.35;     ///< Radius of hazard and object overlap volumes, metres.
-  double max_speed_factor = 1.25;  ///< Speed cap of the controller, times 1 m / action_seconds.
+  int ticks_per_action = 4;              ///< Fixed physics ticks per action.
+  double action_seconds = 0.25;          ///< Simulated duration of one action, seconds.
+  double agent_radius = 0.3;             ///< Agent sphere radius, metres.
+  double agent_mass = 1.0;               ///< Agent mass, kilograms.
+  double sensor_radius = 0.35;           ///< Radius of hazard and object overlap volumes, metres.
+  double max_speed_factor = 1.25;        ///< Speed cap of the servo controller, times 1 m / action_seconds.
+  Dynamics dynamics = Dynamics::kServo;  ///< How an action moves the agent.
+  ForceSettings force;                   ///< Used by the force dynamics.
 };
+
+/// The number of velocity classes of the force dynamics' state (still, east, west, north, south).
+inline constexpr int kVelocityClasses = 5;
 
 /// How the discrete state is encoded (docs/worlds.md, "State encodings").
 enum class StateEncoding : std::uint8_t {
@@ -161,6 +195,27 @@ struct Relocation {
   double fraction = 0.25;  ///< Fraction of the objects that move (at least one).
 };
 
+/// A physical parameter that drift changes (docs/worlds.md, "Physical drift").
+enum class DriftParameter : std::uint8_t {
+  kFriction,  ///< ForceSettings::friction, 1/s.
+  kThrust,    ///< ForceSettings::thrust, newtons.
+  kMass,      ///< PhysicsSettings::agent_mass, kilograms.
+  kCurrent,   ///< ForceSettings::current_per_depth, m/s per metre.
+  kThruster,  ///< ForceSettings::thruster[thruster]: one thruster weakening (a factor).
+};
+
+/// A physical parameter drifting on a schedule: every `every_episodes` episodes of a run, before
+/// the episode begins, its value is drawn anew, uniform in [low, high], from the world's seeded
+/// generator.
+struct Drift {
+  DriftParameter parameter = DriftParameter::kFriction;
+  double low = 0.0;        ///< Lower end of the range, in the parameter's unit.
+  double high = 0.0;       ///< Upper end of the range.
+  int every_episodes = 0;  ///< Episodes between draws (> 0).
+  int thruster = 0;        ///< kThruster: the action whose thruster drifts (0 east .. 3 south).
+  bool operator==(const Drift&) const = default;
+};
+
 /// How to build a world.
 struct WorldOptions {
   std::string name;  ///< A registered world's name (registry.h); empty: default_world().
@@ -171,6 +226,7 @@ struct WorldOptions {
   StateEncoding state = StateEncoding::kMarkov;  ///< What the discrete state holds.
   Relocation relocation;                         ///< Non-stationary relocation; off by default.
   PhysicsSettings physics;                       ///< Used by the Bullet backend.
+  std::vector<Drift> drift;                      ///< Physical drift (force dynamics); none by default.
 };
 
 /// The names of the registered worlds, in the order `rpb worlds` lists them.

@@ -1,0 +1,174 @@
+// The force dynamics in a world: thrust from rest moves the analytic distance, the state holds
+// the cell and the velocity class, collisions count as blocked moves, a seed replays bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "rpb/worlds/rng.h"
+#include "world_testing.h"
+
+namespace rpb {
+namespace {
+
+constexpr double kExact = 1e-12;  // metres: free motion is integrated in closed form
+
+WorldOptions force_options(const std::string& world, double noise = 0.0) {
+  WorldOptions o{.name = world};
+  o.physics.dynamics = Dynamics::kForce;
+  o.physics.force.direction_noise = noise;
+  o.physics.force.magnitude_noise = noise;
+  return o;
+}
+
+Point agent(const World& world) {
+  const Body& a = world.snapshot().bodies.back();
+  return {a.x, a.y};
+}
+
+TEST(ForceDynamics, ThrustFromRestMovesTheAnalyticDistanceAndTheStateHoldsCellAndVelocity) {
+  // dst starts at the surface's west end, (0, 10); east is open water. Without noise, thrust
+  // a = F / m = 16 m/s^2 under friction k = 4 /s: x(t) = (a / k) (t - (1 - e^{-kt}) / k).
+  const auto world = make_world(force_options("dst"));
+  const int cells = world->layout().cell_count();
+  EXPECT_EQ(world->spec().state_count, cells * kVelocityClasses);
+  EXPECT_EQ(world->reset(1), 0 * kVelocityClasses + 0);  // cell 0, still
+  const double a = 16.0, k = 4.0, tau = 0.25;
+  auto x = [&](double t) { return (a / k) * (t - (1 - std::exp(-k * t)) / k); };
+  StepResult r = world->step(kEast);
+  EXPECT_NEAR(agent(*world).x, x(tau), kExact);  // 0.37 m: still in cell 0
+  EXPECT_EQ(agent(*world).y, 10.0);
+  EXPECT_EQ(r.state, 0 * kVelocityClasses + 1 + kEast);  // moving east at 2.5 m/s
+  r = world->step(kEast);
+  EXPECT_NEAR(agent(*world).x, x(2 * tau), kExact);  // 1.14 m: cell 1
+  EXPECT_EQ(r.state, 1 * kVelocityClasses + 1 + kEast);
+  EXPECT_FALSE(r.events & kEventBump);
+}
+
+TEST(ForceDynamics, AHitOnTheWallIsABlockedMove) {
+  const auto world = make_world(force_options("dst"));
+  world->reset(1);
+  // North of the surface is the outer wall, its face 0.5 m above the start's centre.
+  const StepResult r = world->step(kNorth);
+  EXPECT_TRUE(r.events & kEventBump);
+  EXPECT_LT(agent(*world).y, 10.2);
+}
+
+TEST(ForceDynamics, WithoutTheVelocityStateTheStateIsTheRulesState) {
+  WorldOptions o = force_options("sar");
+  o.physics.force.velocity_state = false;
+  const auto force = make_world(o);
+  const auto servo = make_world({.name = "sar"});
+  EXPECT_EQ(force->spec().state_count, servo->spec().state_count);
+}
+
+// A random policy's trajectory: states, rewards, flags and exact positions.
+std::vector<double> trajectory(World& world, std::uint64_t seed, int steps) {
+  std::vector<double> out;
+  Rng policy(derive_seed(seed, 1));
+  out.push_back(world.reset(seed));
+  for (int i = 0; i < steps; ++i) {
+    const StepResult r = world.step(static_cast<int>(policy.below(kActionCount)));
+    out.insert(out.end(), {static_cast<double>(r.state), r.reward[0], r.reward[1],
+                           static_cast<double>(r.terminated), static_cast<double>(r.truncated)});
+    const Point p = agent(world);
+    out.insert(out.end(), {p.x, p.y});
+    if (r.terminated || r.truncated) out.push_back(world.reset());
+  }
+  return out;
+}
+
+TEST(ForceDynamics, ASeedReplaysBitIdenticallyAndAnotherSeedDiffers) {
+  for (const std::string name : {"sar", "dst", "rg"}) {
+    const auto a = make_world(force_options(name, 0.1));
+    const auto b = make_world(force_options(name, 0.1));
+    const std::vector<double> first = trajectory(*a, 7, 3000);
+    EXPECT_EQ(first, trajectory(*b, 7, 3000)) << name;
+    EXPECT_EQ(first, trajectory(*a, 7, 3000)) << name << ": a seeded reset replays";
+    EXPECT_NE(first, trajectory(*b, 8, 3000)) << name;
+  }
+}
+
+TEST(ForceDynamics, NoiseChangesTheMotion) {
+  const auto quiet = make_world(force_options("sar", 0.0));
+  const auto noisy = make_world(force_options("sar", 0.2));
+  EXPECT_NE(trajectory(*quiet, 3, 200), trajectory(*noisy, 3, 200));
+}
+
+TEST(ForceDynamics, TheSeaCurrentDisplacesAnIdleAgentAsIntegratedByHand) {
+  // Without thrust the agent obeys dv/dt = k (c - v), c = current_per_depth * depth: from rest
+  // x(t) = c (t - (1 - e^{-kt}) / k). On dst's surface (depth 0) nothing moves it; at depth 5
+  // (row 5, column 6: open water) c = 0.1 * 5 = 0.5 m/s.
+  WorldOptions o = force_options("dst");
+  o.physics.force.thrust = 0;
+  o.physics.force.current_per_depth = 0.1;
+  const auto world = make_world(o);
+  world->reset(1);
+  world->step(kSouth);
+  EXPECT_EQ(agent(*world).x, 0.0);
+  const Layout& layout = world->layout();
+  world->teleport(layout.cell(5, 6));
+  const double k = 4.0, c = 0.5;
+  auto x = [&](double t) { return 6.0 + c * (t - (1 - std::exp(-k * t)) / k); };
+  world->step(kSouth);
+  EXPECT_NEAR(agent(*world).x, x(0.25), kExact);
+  world->step(kNorth);
+  EXPECT_NEAR(agent(*world).x, x(0.5), kExact);
+  EXPECT_EQ(agent(*world).y, 5.0);
+}
+
+TEST(ForceDynamics, ADriftingThrusterWeakensOnItsScheduleAndReplays) {
+  // The east thruster drifts to a factor in [0, 0] every 2 episodes: from the third episode on,
+  // thrusting east from rest leaves the agent where it is; west still works.
+  WorldOptions o = force_options("dst");
+  o.drift = {
+      {.parameter = DriftParameter::kThruster, .low = 0, .high = 0, .every_episodes = 2, .thruster = kEast}};
+  const auto world = make_world(o);
+  for (int episode = 1; episode <= 3; ++episode) {
+    world->reset(episode == 1 ? std::optional<std::uint64_t>(4) : std::nullopt);
+    EXPECT_EQ((world->episode_events() & kEventDrift) != 0, episode == 3) << episode;
+    world->step(kEast);
+    if (episode < 3)
+      EXPECT_GT(agent(*world).x, 0.3) << episode;
+    else
+      EXPECT_EQ(agent(*world).x, 0.0);
+  }
+  // A seeded reset restores the physics the world was built with.
+  world->reset(4);
+  world->step(kEast);
+  EXPECT_GT(agent(*world).x, 0.3);
+}
+
+TEST(ForceDynamics, DriftingFrictionIsDrawnFromTheSeededGeneratorInItsRange) {
+  // Friction drifts every episode in [0.5, 0.5]: the second episode's first action moves the
+  // analytic distance under k = 0.5.
+  WorldOptions o = force_options("dst");
+  o.drift = {{.parameter = DriftParameter::kFriction, .low = 0.5, .high = 0.5, .every_episodes = 1}};
+  const auto world = make_world(o);
+  world->reset(2);
+  world->step(kEast);
+  world->reset();
+  world->step(kEast);
+  const double a = 16.0, k = 0.5, t = 0.25;
+  EXPECT_NEAR(agent(*world).x, (a / k) * (t - (1 - std::exp(-k * t)) / k), kExact);
+  EXPECT_THROW(make_world({.name = "dst", .drift = o.drift}), std::invalid_argument);  // servo
+}
+
+TEST(ForceDynamics, RejectsTheGridBackendAndImpossibleParameters) {
+  WorldOptions o = force_options("sar");
+  o.backend = Backend::kGrid;
+  EXPECT_THROW(make_world(o), std::invalid_argument);
+  o = force_options("sar");
+  o.physics.force.restitution = 1.5;
+  EXPECT_THROW(make_world(o), std::invalid_argument);
+  o = force_options("sar");
+  o.physics.force.friction = -1;
+  EXPECT_THROW(make_world(o), std::invalid_argument);
+  o = force_options("sar");
+  o.physics.force.magnitude_noise = 1.0;
+  EXPECT_THROW(make_world(o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rpb
