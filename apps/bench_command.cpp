@@ -11,6 +11,7 @@
 #include "rpb/learning/sql.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
+#include "scenario.h"
 
 namespace rpb::app {
 namespace {
@@ -78,7 +79,8 @@ BenchResult bench_learning(World& world, double seconds, std::uint64_t seed) {
 }
 
 int execute(const BenchArgs& a) {
-  const auto world = make_world(world_options(a.world));
+  const WorldOptions options = world_options(a.world);
+  const auto world = make_world(options);
   const BenchResult r =
       a.learn ? bench_learning(*world, a.seconds, a.seed) : bench_environment(*world, a.seconds, a.seed);
   const nlohmann::ordered_json out = {{"world", world->spec().name},
@@ -88,7 +90,9 @@ int execute(const BenchArgs& a) {
                                       {"steps", r.steps},
                                       {"episodes", r.episodes},
                                       {"seconds", r.seconds},
-                                      {"ticks_per_action", a.world.ticks_per_action}};
+                                      {"ticks_per_action", a.world.ticks_per_action},
+                                      {"physics", physics_json(options.physics, options.drift)},
+                                      {"scenario", a.world.scenario_record}};
   std::cout << out.dump() << "\n";
   return 0;
 }
@@ -99,12 +103,17 @@ std::function<int()> add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Measure raw environment steps per second on one core");
   add_world_options(*cmd, args->world);
+  add_scenario_option(*cmd, args->world);
   cmd->add_option("--seconds", args->seconds, "Wall time to measure for, seconds")
       ->check(real_in(0, kMaxBenchSeconds, false))
       ->capture_default_str();
   cmd->add_flag("--learn", args->learn, "Measure SQ-L learning steps instead of raw environment steps");
   cmd->add_option("--seed", args->seed, "Seed")->check(kCount)->capture_default_str();
-  return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    use_scenario(*cmd, args->world, &args->seed);
+    return execute(*args);
+  };
 }
 
 }  // namespace rpb::app

@@ -67,6 +67,52 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
   cmd.add_option("--ticks-per-action", args.ticks_per_action, "Physics ticks per action (bullet)")
       ->check(count_in(1, kMaxTicksPerAction))
       ->capture_default_str();
+  cmd.add_option("--action-seconds", args.action_seconds,
+                 "Simulated duration of one action, seconds (bullet)")
+      ->check(real_in(0, kMaxActionSeconds, false))
+      ->capture_default_str();
+  cmd.add_option("--mass", args.mass, "Agent mass, kilograms (bullet)")
+      ->check(real_in(0, kMaxPhysicalValue, false))
+      ->capture_default_str();
+  cmd.add_option("--dynamics", args.dynamics,
+                 "How an action moves the agent (bullet): servo (to the next cell centre, the paper's "
+                 "MOMDPs) or force (thrust, momentum, friction, bounces)")
+      ->capture_default_str();
+  cmd.add_option("--thrust", args.thrust, "Force dynamics: thrust of an action, newtons")
+      ->check(real_in(0, kMaxPhysicalValue, true))
+      ->capture_default_str();
+  cmd.add_option("--friction", args.friction, "Force dynamics: linear floor friction rate, 1/s")
+      ->check(real_in(0, kMaxPhysicalValue, true))
+      ->capture_default_str();
+  cmd.add_option("--restitution", args.restitution,
+                 "Force dynamics: rebound off walls and obstacles, in [0, 1]")
+      ->check(kUnitInterval)
+      ->capture_default_str();
+  cmd.add_option("--direction-noise", args.direction_noise,
+                 "Force dynamics: half-width of the uniform thrust-direction error, radians")
+      ->check(real_in(0, kMaxDirectionNoise, true))
+      ->capture_default_str();
+  cmd.add_option("--magnitude-noise", args.magnitude_noise,
+                 "Force dynamics: half-width of the uniform relative thrust error, in [0, 1)")
+      ->check(real_in(0, kMaxMagnitudeNoise, true))
+      ->capture_default_str();
+  cmd.add_option("--still-speed", args.still_speed,
+                 "Force dynamics: speed below which the agent counts as still, m/s")
+      ->check(real_in(0, kMaxPhysicalValue, true))
+      ->capture_default_str();
+  cmd.add_option(
+         "--current", args.current,
+         "Force dynamics: an eastward floor current growing with depth below the top row, m/s per metre")
+      ->check(real_in(-kMaxPhysicalValue, kMaxPhysicalValue, true))
+      ->capture_default_str();
+  cmd.add_option(
+      "--drift", args.drift,
+      "Force dynamics: a parameter drifting on a schedule, PARAMETER=LOW:HIGH,every=N (friction, thrust, "
+      "mass, current, thruster-east/-west/-north/-south); repeatable");
+  cmd.add_option(
+         "--velocity-state", args.velocity_state,
+         "Force dynamics: on (the state holds the velocity class still/E/W/N/S) or off (the cell alone)")
+      ->capture_default_str();
 }
 
 }  // namespace rpb::app

@@ -29,5 +29,13 @@ inline constexpr std::uint64_t kMaxRenderEpisodes = 1000;
 inline constexpr std::uint64_t kMaxEvalEpisodes = 10'000;
 /// The longest `bench` measurement, seconds.
 inline constexpr double kMaxBenchSeconds = 3600;
+/// The longest simulated action, seconds.
+inline constexpr double kMaxActionSeconds = 60;
+/// The largest mass (kg), thrust (N), friction rate (1/s) or still speed (m/s) the command line takes.
+inline constexpr double kMaxPhysicalValue = 1e6;
+/// The largest thrust-direction noise, radians (pi / 2: a thrust never points backwards).
+inline constexpr double kMaxDirectionNoise = 1.5707963267948966;
+/// The largest relative thrust-magnitude noise (below 1: a thrust never reverses).
+inline constexpr double kMaxMagnitudeNoise = 0.999;
 
 }  // namespace rpb::app

@@ -15,6 +15,7 @@
 
 #include "bench_command.h"
 #include "experiment_command.h"
+#include "golden_command.h"
 #include "pareto_command.h"
 #include "render_command.h"
 #include "rpb/worlds/input.h"
@@ -60,10 +61,10 @@ int main(int argc, char** argv) {
 
   // In the order `rpb --help` lists them; each callable returns -1 unless its subcommand was given.
   const std::vector<std::function<int()>> commands = {
-      rpb::app::add_worlds_command(app),     rpb::app::add_simulate_command(app),
-      rpb::app::add_bench_command(app),      rpb::app::add_pareto_command(app),
-      rpb::app::add_run_command(app),        rpb::app::add_render_command(app),
-      rpb::app::add_experiment_commands(app)};
+      rpb::app::add_worlds_command(app),      rpb::app::add_simulate_command(app),
+      rpb::app::add_bench_command(app),       rpb::app::add_pareto_command(app),
+      rpb::app::add_run_command(app),         rpb::app::add_render_command(app),
+      rpb::app::add_experiment_commands(app), rpb::app::add_golden_command(app)};
 
   if (const std::string problem = unknown_subcommand(app, argc, argv); !problem.empty())
     return fail(problem, 2);

@@ -17,6 +17,7 @@
 #include "rpb/render/episode_video.h"
 #include "rpb/render/video.h"
 #include "rpb/worlds/input.h"
+#include "scenario.h"
 
 namespace rpb::app {
 namespace {
@@ -144,6 +145,7 @@ std::function<int()> add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Film episodes of a policy as an MP4 video (OSMesa + OpenCV)");
   add_world_options(*cmd, args->world);
+  add_scenario_option(*cmd, args->world);
   cmd->add_option("--policy", args->policy,
                   "A coverage set or policy file written by rpb run (policies/run-NNN.rpbcs)")
       ->check(kPath);
@@ -172,7 +174,11 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->required()
       ->check(kPath);
   cmd->add_option("--frames", args->frames, "Also write every frame as a PNG into this folder")->check(kPath);
-  return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    use_scenario(*cmd, args->world, &args->seed);
+    return execute(*args);
+  };
 }
 
 }  // namespace rpb::app

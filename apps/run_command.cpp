@@ -16,6 +16,7 @@
 #include "rpb/learning/protocol.h"
 #include "rpb/worlds/input.h"
 #include "run_config.h"
+#include "scenario.h"
 
 namespace rpb::app {
 namespace {
@@ -62,6 +63,8 @@ nlohmann::ordered_json summary_json(const RunArgs& a, const RunConfig& c, const 
       {"random_layout", a.world.random_layout},
       {"fixed_start", a.world.fixed_start},
       {"ticks_per_action", c.world.physics.ticks_per_action},
+      {"physics", physics_json(c.world.physics, c.world.drift)},
+      {"scenario", a.world.scenario_record},
       {"state", state_encoding_name(c.world.state)},
       {"preset", a.config},
       {"algorithm", a.algo},
@@ -238,6 +241,7 @@ std::function<int()> add_run_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("run", "Run the paper's protocol: a preference schedule, learning in a world");
   add_world_options(*cmd, args->world);
+  add_scenario_option(*cmd, args->world);
   cmd->add_option(
          "--config", args->config,
          "paper (random initial values, the paper's state encodings) or tuned (optimistic, Markov states)")
@@ -304,7 +308,11 @@ std::function<int()> add_run_command(CLI::App& app) {
       ->check(count_in(1, kMaxOfflineEpisodes))
       ->capture_default_str();
   cmd->add_flag("--no-quality", args->no_quality, "Skip the coverage-set quality measures");
-  return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    use_scenario(*cmd, args->world, &args->seed);
+    return execute(*args);
+  };
 }
 
 }  // namespace rpb::app

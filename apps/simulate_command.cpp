@@ -11,6 +11,7 @@
 #include "output.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
+#include "scenario.h"
 
 namespace rpb::app {
 namespace {
@@ -60,12 +61,17 @@ std::function<int()> add_simulate_command(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   auto* cmd = app.add_subcommand("simulate", "Run a uniformly random policy; one CSV row per episode");
   add_world_options(*cmd, args->world);
+  add_scenario_option(*cmd, args->world);
   cmd->add_option("--episodes", args->episodes, "Number of episodes")
       ->check(count_in(0, kMaxSimulateEpisodes))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the run")->check(kCount)->capture_default_str();
   cmd->add_option("--out", args->out, "CSV file to write (default: stdout)")->check(kPath);
-  return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    use_scenario(*cmd, args->world, &args->seed);
+    return execute(*args);
+  };
 }
 
 }  // namespace rpb::app

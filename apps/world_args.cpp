@@ -4,8 +4,10 @@
 
 #include <stdexcept>
 
+#include "command_limits.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/map_file.h"
+#include "rpb/worlds/parse.h"
 
 namespace rpb::app {
 
@@ -30,7 +32,94 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
   if (args.nonstationary)
     options.relocation = {.every_episodes = args.relocate_every, .fraction = args.relocate_fraction};
   options.physics.ticks_per_action = args.ticks_per_action;
+  options.physics.action_seconds = args.action_seconds;
+  options.physics.agent_mass = args.mass;
+  const auto dynamics = parse_dynamics(args.dynamics);
+  if (!dynamics)
+    throw std::invalid_argument(
+        fmt::format("unknown dynamics '{}' (expected servo or force)", excerpt(args.dynamics)));
+  options.physics.dynamics = *dynamics;
+  if (args.velocity_state != "on" && args.velocity_state != "off")
+    throw std::invalid_argument(
+        fmt::format("--velocity-state must be on or off, got '{}'", excerpt(args.velocity_state)));
+  options.physics.force = {.thrust = args.thrust,
+                           .friction = args.friction,
+                           .restitution = args.restitution,
+                           .direction_noise = args.direction_noise,
+                           .magnitude_noise = args.magnitude_noise,
+                           .still_speed = args.still_speed,
+                           .velocity_state = args.velocity_state == "on",
+                           .current_per_depth = args.current};
+  for (const std::string& d : args.drift) options.drift.push_back(parse_drift(d));
   return options;
+}
+
+namespace {
+
+constexpr const char* kDriftNames[] = {"friction",      "thrust",        "mass",           "current",
+                                       "thruster-east", "thruster-west", "thruster-north", "thruster-south"};
+
+std::string drift_name(const Drift& d) {
+  if (d.parameter == DriftParameter::kThruster) return kDriftNames[4 + d.thruster];
+  return kDriftNames[static_cast<int>(d.parameter)];
+}
+
+}  // namespace
+
+Drift parse_drift(const std::string& text) {
+  const auto bad = [&] {
+    return std::invalid_argument(fmt::format(
+        "--drift '{}' must be PARAMETER=LOW:HIGH,every=N (PARAMETER friction, thrust, mass, current or "
+        "thruster-east/-west/-north/-south)",
+        excerpt(text)));
+  };
+  const auto eq = text.find('='), colon = text.find(':'), comma = text.find(",every=");
+  if (eq == std::string::npos || colon == std::string::npos || comma == std::string::npos || !(eq < colon) ||
+      !(colon < comma))
+    throw bad();
+  Drift d;
+  const std::string name = text.substr(0, eq);
+  int index = -1;
+  for (int i = 0; i < 8; ++i)
+    if (name == kDriftNames[i]) index = i;
+  if (index < 0) throw bad();
+  d.parameter = index >= 4 ? DriftParameter::kThruster : static_cast<DriftParameter>(index);
+  d.thruster = index >= 4 ? index - 4 : 0;
+  const auto low = parse_number(text.substr(eq + 1, colon - eq - 1));
+  const auto high = parse_number(text.substr(colon + 1, comma - colon - 1));
+  const auto every = parse_count(text.substr(comma + 7));
+  if (!low || !high || !every || *every < 1 || *every > 1'000'000'000) throw bad();
+  d.low = *low;
+  d.high = *high;
+  d.every_episodes = static_cast<int>(*every);
+  return d;
+}
+
+nlohmann::ordered_json physics_json(const PhysicsSettings& p, const std::vector<Drift>& drift) {
+  nlohmann::ordered_json j = {{"dynamics", dynamics_name(p.dynamics)},
+                              {"ticks_per_action", p.ticks_per_action},
+                              {"action_seconds", p.action_seconds},
+                              {"mass_kg", p.agent_mass}};
+  if (p.dynamics == Dynamics::kForce) {
+    const ForceSettings& f = p.force;
+    j["thrust_n"] = f.thrust;
+    j["friction_per_s"] = f.friction;
+    j["restitution"] = f.restitution;
+    j["direction_noise_rad"] = f.direction_noise;
+    j["magnitude_noise"] = f.magnitude_noise;
+    j["still_speed_m_per_s"] = f.still_speed;
+    j["velocity_state"] = f.velocity_state;
+    j["current_m_per_s_per_m"] = f.current_per_depth;
+    nlohmann::ordered_json drifts = nlohmann::ordered_json::array();
+    for (const Drift& d : drift)
+      drifts.push_back({{"parameter", drift_name(d)},
+                        {"low", d.low},
+                        {"high", d.high},
+                        {"every_episodes", d.every_episodes},
+                        {"rule", "drawn uniform in [low, high] from the world's seeded generator"}});
+    j["drift"] = drifts;
+  }
+  return j;
 }
 
 }  // namespace rpb::app

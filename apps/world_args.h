@@ -3,7 +3,9 @@
 // messages.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "rpb/worlds/registry.h"
 #include "rpb/worlds/world.h"
@@ -22,10 +24,32 @@ struct WorldArgs {
   bool fixed_start = false;
   std::string state;  ///< "markov", "paper", or empty: the subcommand's default.
   int ticks_per_action = PhysicsSettings{}.ticks_per_action;
+  double action_seconds = PhysicsSettings{}.action_seconds;
+  double mass = PhysicsSettings{}.agent_mass;
+  std::string dynamics = "servo";  ///< "servo" or "force".
+  double thrust = ForceSettings{}.thrust;
+  double friction = ForceSettings{}.friction;
+  double restitution = ForceSettings{}.restitution;
+  double direction_noise = ForceSettings{}.direction_noise;
+  double magnitude_noise = ForceSettings{}.magnitude_noise;
+  double still_speed = ForceSettings{}.still_speed;
+  double current = ForceSettings{}.current_per_depth;  ///< m/s per metre of depth.
+  std::vector<std::string> drift;                      ///< "PARAMETER=LOW:HIGH,every=N" each (parse_drift).
+  std::string velocity_state = "on";  ///< "on" or "off": the force dynamics' state holds the velocity class.
+  std::string scenario;               ///< The scenario file the values came from (empty: none).
+  nlohmann::ordered_json scenario_record;  ///< What outputs record of it (null: none).
 };
 
 /// The WorldOptions the arguments ask for (an empty --state is `fallback`); throws
 /// std::invalid_argument or MapError.
 WorldOptions world_options(const WorldArgs& args, StateEncoding fallback = StateEncoding::kMarkov);
+
+/// Parses a drift "PARAMETER=LOW:HIGH,every=N", PARAMETER one of friction, thrust, mass, current,
+/// thruster-east, thruster-west, thruster-north, thruster-south; throws std::invalid_argument.
+Drift parse_drift(const std::string& text);
+
+/// The physical settings a world ran with, as outputs record them: the dynamics, and the force
+/// dynamics' parameters (with units in their names) where it is the force dynamics.
+nlohmann::ordered_json physics_json(const PhysicsSettings& physics, const std::vector<Drift>& drift = {});
 
 }  // namespace rpb::app

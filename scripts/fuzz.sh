@@ -6,13 +6,13 @@
 # inputs per second, edges covered, features and corpus size. A crash, a failed check, a leak, a
 # slow input (10 s) or too much memory stops it with a non-zero exit; the input that did it is
 # kept in build-fuzz/crashes/NAME/ (replay: build-fuzz/fuzz/fuzz_NAME FILE).
-#   scripts/fuzz.sh [SECONDS] [NAME...]   NAME: map preferences coverage_set experiment_files cli_numbers
+#   scripts/fuzz.sh [SECONDS] [NAME...]   NAME: map preferences coverage_set experiment_files cli_numbers scenario
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-30}
 shift || true
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(map preferences coverage_set experiment_files cli_numbers)
+[ ${#names[@]} -eq 0 ] && names=(map preferences coverage_set experiment_files cli_numbers scenario)
 bash "$root/scripts/setup.sh" --fuzz
 cmake -S "$root" -B "$root/build-fuzz" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
   -DRPB_FUZZ=ON >/dev/null

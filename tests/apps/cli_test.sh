@@ -183,5 +183,66 @@ kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
 "$rpb" run --world dst --backend grid --episodes-per-pref 50 --out "$tmp/busy" >/dev/null 2>&1 && pass || fail "a killed run's lock blocked the next"
 [ -z "$(ls -A "$tmp" | grep -E '^\.busy\.rpb-')" ] && pass || fail "leftovers of the killed run: $(ls -A "$tmp")"
 
+# Force dynamics: a run replays bit-identically for a seed on any --jobs, and records its physics.
+for j in 1 2; do
+  "$rpb" run --world sar --dynamics force --runs 3 --episodes-per-pref 20 --prefs paper --jobs $j --out "$tmp/force-$j" >/dev/null 2>&1 || fail "force run --jobs $j"
+done
+cmp -s "$tmp/force-1/episodes.csv" "$tmp/force-2/episodes.csv" && cmp -s "$tmp/force-1/summary.json" "$tmp/force-2/summary.json" && pass || fail "force dynamics differs between --jobs 1 and 2"
+python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["config"]["physics"]; assert p["dynamics"]=="force" and p["thrust_n"]==16, p' "$tmp/force-1/summary.json" && pass || fail "force run summary lacks its physics"
+expect_error "unknown dynamics" "unknown dynamics 'jet' \(expected servo or force\)" simulate --dynamics jet
+expect_error "force on the grid" "force dynamics needs the bullet backend" simulate --dynamics force --backend grid
+expect_error "restitution out of range" "--restitution: must be a number in \[0, 1\]" simulate --dynamics force --restitution 2
+
+# Scenario files: values, command-line overrides, the record in outputs, line-precise errors.
+cat >"$tmp/s.json" <<'JSON'
+{
+  "world": "dst",
+  "dynamics": "force",
+  "physics": {
+    "thrust": 12,
+    "friction": 3
+  },
+  "seed": 5
+}
+JSON
+"$rpb" run --scenario "$tmp/s.json" --episodes-per-pref 5 --prefs paper --friction 2.5 --out "$tmp/scen" >/dev/null 2>&1 || fail "run --scenario"
+python3 - "$tmp/scen/summary.json" <<'PY' && pass || fail "scenario values, overrides and record"
+import json, sys
+j = json.load(open(sys.argv[1]))
+c = j["config"]
+assert c["world"] == "dst" and c["physics"]["dynamics"] == "force", c
+assert c["physics"]["thrust_n"] == 12 and c["physics"]["friction_per_s"] == 2.5, c["physics"]
+assert c["scenario"]["contents"]["physics"]["thrust"] == 12, c["scenario"]
+assert j["seeds"]["base"] == 5, j["seeds"]
+PY
+"$rpb" simulate --scenario "$tmp/s.json" --episodes 3 >"$tmp/sim1" && "$rpb" simulate --scenario "$tmp/s.json" --episodes 3 >"$tmp/sim2" && cmp -s "$tmp/sim1" "$tmp/sim2" && pass || fail "simulate --scenario replays"
+printf '{\n  "world": "dst",\n  "physics": {\n    "thrust": -1\n  }\n}\n' >"$tmp/bad1.json"
+expect_error "scenario value out of range" "bad1.json:4: 'physics.thrust' must be a number in \[0, " simulate --scenario "$tmp/bad1.json"
+printf '{\n  "world": "dst",\n  "gravity": 9.8\n}\n' >"$tmp/bad2.json"
+expect_error "scenario unknown key" "bad2.json:3: unknown key 'gravity'" simulate --scenario "$tmp/bad2.json"
+printf '{\n  "world": "dst",\n  "dynamics": "force",,\n}\n' >"$tmp/bad3.json"
+expect_error "scenario syntax" "bad3.json:3: not valid JSON" simulate --scenario "$tmp/bad3.json"
+printf '{\n  "world": "mars"\n}\n' >"$tmp/bad4.json"
+expect_error "scenario unknown world" "bad4.json:2: 'world' is 'mars'" simulate --scenario "$tmp/bad4.json"
+
+# Golden runs: a replay of the same scenario is identical (exit 0); a changed behaviour is found
+# at its first episode and step (exit 1).
+"$rpb" golden record --scenario "$tmp/s.json" --episodes 4 --out "$tmp/golden.json" >/dev/null || fail "golden record"
+out=$("$rpb" golden check "$tmp/golden.json"); rc=$?
+[ $rc -eq 0 ] && grep -q '^identical: 4 episodes' <<<"$out" && pass || fail "golden check of an unchanged scenario: $rc $out"
+python3 - "$tmp/golden.json" "$tmp/golden-changed.json" <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))
+g["scenario"]["contents"]["physics"]["friction"] = 3.01  # a behavioural change
+json.dump(g, open(sys.argv[2], "w"))
+PY
+out=$("$rpb" golden check "$tmp/golden-changed.json"); rc=$?
+[ $rc -eq 1 ] && grep -qE '^differs: episode 0, step [0-9]+ ' <<<"$out" && pass || fail "golden check of a changed behaviour: $rc $out"
+"$rpb" golden record --scenario "$tmp/s.json" --algo sql --train-episodes 5 --episodes 2 --out "$tmp/golden-sql.json" >/dev/null || fail "golden record --algo"
+"$rpb" golden check "$tmp/golden-sql.json" | grep -q '^identical: 2 episodes and the learning run' && pass || fail "golden check --algo"
+expect_error "golden record without a scenario" "golden record needs --scenario FILE" golden record --out "$tmp/g2.json"
+echo '{"format":"other"}' >"$tmp/notgolden.json"
+expect_error "not a golden file" "not a golden file" golden check "$tmp/notgolden.json"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,333 @@
+#include "scenario.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+
+#include "command_limits.h"
+#include "rpb/worlds/input.h"
+#include "rpb/worlds/registry.h"
+
+namespace rpb::app {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The line of every object key of a JSON text, by its dotted path ("physics.thrust"); the text
+// has already been parsed, so this scan only has to follow strings and nesting.
+std::map<std::string, int> key_lines(const std::string& text) {
+  std::map<std::string, int> lines;
+  std::vector<std::string> path;  // the key of each open container ("" for an array's elements)
+  std::vector<char> open;
+  std::string last_key;
+  int line = 1;
+  auto prefix = [&] {
+    std::string p;
+    for (std::size_t i = 1; i < path.size(); ++i) p += path[i] + ".";
+    return p;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '"') {
+      const int at = line;
+      std::string s;
+      std::size_t j = i + 1;
+      for (; j < text.size() && text[j] != '"'; ++j) {
+        if (text[j] == '\\' && j + 1 < text.size())
+          s += text[++j];
+        else
+          s += text[j];
+      }
+      i = j;
+      std::size_t k = j + 1;
+      while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+      if (k < text.size() && text[k] == ':' && !open.empty() && open.back() == '{') {
+        last_key = s;
+        lines.emplace(prefix() + s, at);
+      }
+    } else if (c == '{' || c == '[') {
+      path.push_back(!open.empty() && open.back() == '{' ? last_key : "");
+      open.push_back(c);
+    } else if (c == '}' || c == ']') {
+      if (!open.empty()) open.pop_back(), path.pop_back();
+    }
+  }
+  return lines;
+}
+
+// A value's checks with the line of its key.
+class Reader {
+ public:
+  Reader(const std::string& path, const std::string& text) : path_(path), lines_(key_lines(text)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    const auto it = lines_.find(key);
+    throw InputError(
+        fmt::format("{}:{}: {}", quote_path(path_), it == lines_.end() ? 1 : it->second, message));
+  }
+
+  double number(const Json& j, const std::string& key, double low, double high) const {
+    if (!j.is_number()) fail(key, fmt::format("'{}' must be a number", key));
+    const double v = j.get<double>();
+    if (!std::isfinite(v) || v < low || v > high)
+      fail(key, fmt::format("'{}' must be a number in [{}, {}], got {}", key, low, high, v));
+    return v;
+  }
+  int count(const Json& j, const std::string& key, std::int64_t low, std::int64_t high) const {
+    if (!j.is_number_integer()) fail(key, fmt::format("'{}' must be a whole number", key));
+    const auto v = j.get<std::int64_t>();
+    if (v < low || v > high)
+      fail(key, fmt::format("'{}' must be a whole number from {} to {}", key, low, high));
+    return static_cast<int>(v);
+  }
+  bool boolean(const Json& j, const std::string& key) const {
+    if (!j.is_boolean()) fail(key, fmt::format("'{}' must be true or false", key));
+    return j.get<bool>();
+  }
+  std::string name(const Json& j, const std::string& key, const std::vector<std::string>& allowed) const {
+    if (!j.is_string()) fail(key, fmt::format("'{}' must be a string", key));
+    auto v = j.get<std::string>();
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string list;
+      for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
+      fail(key, fmt::format("'{}' is '{}' (expected one of {})", key, excerpt(v), list));
+    }
+    return v;
+  }
+  const Json& object(const Json& j, const std::string& key) const {
+    if (!j.is_object()) fail(key, fmt::format("'{}' must be an object", key));
+    return j;
+  }
+
+ private:
+  std::string path_;
+  std::map<std::string, int> lines_;
+};
+
+// One key of the file: what it sets, and the command-line option it stands for.
+struct Key {
+  const char* name;
+  const char* option;  // nullptr: a key that holds an object
+  std::function<void(const Reader&, const Json&, const std::string&, WorldArgs&)> read;
+};
+
+constexpr std::int64_t kMaxInterval = 1'000'000'000;
+
+std::vector<Key> physics_keys() {
+  auto real = [](double WorldArgs::*field, double low, double high) {
+    return [=](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
+      w.*field = r.number(j, key, low, high);
+    };
+  };
+  return {
+      {"ticks_per_action", "--ticks-per-action",
+       [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
+         w.ticks_per_action = r.count(j, key, 1, kMaxTicksPerAction);
+       }},
+      {"action_seconds", "--action-seconds", real(&WorldArgs::action_seconds, 1e-6, kMaxActionSeconds)},
+      {"mass", "--mass", real(&WorldArgs::mass, 1e-9, kMaxPhysicalValue)},
+      {"thrust", "--thrust", real(&WorldArgs::thrust, 0, kMaxPhysicalValue)},
+      {"friction", "--friction", real(&WorldArgs::friction, 0, kMaxPhysicalValue)},
+      {"restitution", "--restitution", real(&WorldArgs::restitution, 0, 1)},
+      {"direction_noise", "--direction-noise", real(&WorldArgs::direction_noise, 0, kMaxDirectionNoise)},
+      {"magnitude_noise", "--magnitude-noise", real(&WorldArgs::magnitude_noise, 0, kMaxMagnitudeNoise)},
+      {"still_speed", "--still-speed", real(&WorldArgs::still_speed, 0, kMaxPhysicalValue)},
+      {"current", "--current", real(&WorldArgs::current, -kMaxPhysicalValue, kMaxPhysicalValue)},
+      {"velocity_state", "--velocity-state",
+       [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
+         w.velocity_state = r.boolean(j, key) ? "on" : "off";
+       }},
+  };
+}
+
+std::string key_names(const std::vector<Key>& keys, const std::vector<std::string>& more = {}) {
+  std::string list;
+  for (const Key& k : keys) list += (list.empty() ? "" : ", ") + std::string(k.name);
+  for (const auto& m : more) list += ", " + m;
+  return list;
+}
+
+// Reads the members of `object` by `keys`; `prefix` is its dotted path ("" or "physics.").
+void read_keys(const Reader& r, const Json& object, const std::string& prefix, const std::vector<Key>& keys,
+               const std::vector<std::string>& handled, Scenario& s) {
+  for (const auto& item : object.items()) {
+    const std::string& name = item.key();
+    const Json& value = item.value();
+    const std::string key = prefix + name;
+    if (std::find(handled.begin(), handled.end(), name) != handled.end()) continue;
+    const auto it = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return k.name == name; });
+    if (it == keys.end())
+      r.fail(key, fmt::format("unknown key '{}' (expected {})", excerpt(key), key_names(keys, handled)));
+    it->read(r, value, key, s.world);
+    if (it->option) s.options.emplace_back(it->option);
+  }
+}
+
+// The option names and how each copies its field, for apply_scenario.
+using Copy = std::function<void(WorldArgs&, const WorldArgs&)>;
+const std::map<std::string, Copy>& copies() {
+  static const std::map<std::string, Copy> table = [] {
+    std::map<std::string, Copy> t;
+#define RPB_COPY(option, field) \
+  t[option] = [](WorldArgs& to, const WorldArgs& from) { to.field = from.field; }
+    RPB_COPY("--world", world);
+    RPB_COPY("--backend", backend);
+    RPB_COPY("--map", map);
+    RPB_COPY("--state", state);
+    RPB_COPY("--random-layout", random_layout);
+    RPB_COPY("--fixed-start", fixed_start);
+    RPB_COPY("--nonstationary", nonstationary);
+    RPB_COPY("--relocate-every", relocate_every);
+    RPB_COPY("--relocate-fraction", relocate_fraction);
+    RPB_COPY("--dynamics", dynamics);
+    RPB_COPY("--ticks-per-action", ticks_per_action);
+    RPB_COPY("--action-seconds", action_seconds);
+    RPB_COPY("--mass", mass);
+    RPB_COPY("--thrust", thrust);
+    RPB_COPY("--friction", friction);
+    RPB_COPY("--restitution", restitution);
+    RPB_COPY("--direction-noise", direction_noise);
+    RPB_COPY("--magnitude-noise", magnitude_noise);
+    RPB_COPY("--still-speed", still_speed);
+    RPB_COPY("--velocity-state", velocity_state);
+    RPB_COPY("--current", current);
+    RPB_COPY("--drift", drift);
+#undef RPB_COPY
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& path) {
+  Scenario s{.path = path};
+  try {
+    s.contents = Json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    std::string what = e.what();
+    if (const auto colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
+    throw InputError(fmt::format("{}:{}: not valid JSON: {}", quote_path(path), line, safe_line(what, 160)));
+  }
+  const Reader r(path, text);
+  if (!s.contents.is_object()) r.fail("", "a scenario is a JSON object");
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  const std::vector<Key> top = {
+      {"world", "--world",
+       [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         w.world = rd.name(j, key, world_names());
+       }},
+      {"map", "--map",
+       [folder](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         const std::string m = rd.name(j, key, {});
+         if (m.empty()) rd.fail(key, "'map' must not be empty");
+         w.map = std::filesystem::path(m).is_absolute() || folder.empty()
+                     ? m
+                     : (std::filesystem::path(folder) / m).string();
+       }},
+      {"backend", "--backend",
+       [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         w.backend = rd.name(j, key, {"bullet", "grid"});
+       }},
+      {"state", "--state",
+       [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         w.state = rd.name(j, key, {"markov", "paper"});
+       }},
+      {"random_layout", "--random-layout",
+       [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         w.random_layout = rd.boolean(j, key);
+       }},
+      {"fixed_start", "--fixed-start",
+       [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         w.fixed_start = rd.boolean(j, key);
+       }},
+      {"drift", "--drift",
+       [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         if (!j.is_array()) rd.fail(key, "'drift' must be a list of \"PARAMETER=LOW:HIGH,every=N\" strings");
+         w.drift.clear();
+         for (const Json& d : j) {
+           const std::string text = rd.name(d, key, {});
+           try {
+             parse_drift(text);
+           } catch (const std::invalid_argument& e) {
+             rd.fail(key, e.what());
+           }
+           w.drift.push_back(text);
+         }
+       }},
+      {"dynamics", "--dynamics",
+       [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+         w.dynamics = rd.name(j, key, {"servo", "force"});
+       }},
+  };
+  read_keys(r, s.contents, "", top, {"physics", "nonstationary", "seed"}, s);
+  if (s.contents.contains("physics"))
+    read_keys(r, r.object(s.contents["physics"], "physics"), "physics.", physics_keys(), {}, s);
+  if (s.contents.contains("nonstationary")) {
+    const Json& n = r.object(s.contents["nonstationary"], "nonstationary");
+    const std::vector<Key> keys = {
+        {"every", "--relocate-every",
+         [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+           w.relocate_every = rd.count(j, key, 1, kMaxInterval);
+         }},
+        {"fraction", "--relocate-fraction",
+         [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
+           w.relocate_fraction = rd.number(j, key, 1e-9, 1);
+         }},
+    };
+    read_keys(r, n, "nonstationary.", keys, {}, s);
+    s.world.nonstationary = true;
+    s.options.emplace_back("--nonstationary");
+  }
+  if (s.contents.contains("seed")) {
+    const Json& seed = s.contents["seed"];
+    if (!seed.is_number_unsigned()) r.fail("seed", "'seed' must be a whole number >= 0");
+    s.seed = seed.get<std::uint64_t>();
+  }
+  return s;
+}
+
+Scenario read_scenario(const std::string& path) {
+  return parse_scenario(read_input_file(path, kMaxScenarioBytes, "scenario file"), path);
+}
+
+void apply_scenario(const Scenario& scenario, const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed) {
+  // An option the command does not have (golden record takes the scenario alone) is not given.
+  const auto given = [&](const std::string& option) {
+    const CLI::Option* o = cmd.get_option_no_throw(option);
+    return o != nullptr && o->count() > 0;
+  };
+  for (const std::string& option : scenario.options)
+    if (!given(option)) copies().at(option)(args, scenario.world);
+  if (seed && scenario.seed && !given("--seed")) *seed = *scenario.seed;
+}
+
+void use_scenario(const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed) {
+  if (args.scenario.empty()) return;
+  const Scenario s = read_scenario(args.scenario);
+  apply_scenario(s, cmd, args, seed);
+  args.scenario_record = scenario_record(s);
+}
+
+void add_scenario_option(CLI::App& cmd, WorldArgs& args) {
+  cmd.add_option("--scenario", args.scenario,
+                 "A scenario file (JSON: world, map, dynamics, physics, non-stationarity, seed); "
+                 "options given here override it")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string { return s.empty() ? "must not be empty" : ""; }, "FILE"));
+}
+
+nlohmann::ordered_json scenario_record(const std::optional<Scenario>& scenario) {
+  if (!scenario) return nullptr;
+  return {{"path", scenario->path}, {"contents", scenario->contents}};
+}
+
+}  // namespace rpb::app
