@@ -22,6 +22,7 @@
 #include "rpb/learning/parallel.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/registry.h"
+#include "run_config.h"
 
 namespace rpb::app {
 namespace {
@@ -153,6 +154,8 @@ struct ExperimentArgs {
   std::string sweeps;
   std::string out;
   int ticks_per_action = PhysicsSettings{}.ticks_per_action;
+  int runs = 0;      // physical: runs per algorithm and world (0: the scale's comparison runs)
+  int episodes = 0;  // physical: episodes per preference (0: the scale's)
 };
 
 std::pair<int, int> parse_shard(const std::string& s) {
@@ -239,7 +242,92 @@ std::pair<int, int> units_present(const FinishedUnit& finished, const std::vecto
   return {have, all};
 }
 
+// The physical-drift comparison (docs/experiments.md, "physical"): every comparison algorithm on
+// the force dynamics with drifting physics, the runs of a world paired by seed across algorithms.
+// Not sharded nor resumable: one folder, written whole.
+const std::vector<std::string>& physical_drift() {
+  static const std::vector<std::string> drift = {"friction=2:6,every=100", "thrust=10:22,every=100",
+                                                 "thruster-east=0.5:1,every=200"};
+  return drift;
+}
+const std::vector<std::string>& physical_algorithms() {
+  static const std::vector<std::string> algorithms = {"rpb", "sql", "sql-keep", "ols", "tlo", "rfpb"};
+  return algorithms;
+}
+
+int run_physical(const ExperimentArgs& a) {
+  if (!a.shard.empty() || a.phase != "both" || !a.sweeps.empty())
+    throw std::invalid_argument("experiment physical takes no --shard, --phase or --sweeps");
+  const std::optional<Scale> scale = scale_named(a.scale);
+  if (!scale)
+    throw std::invalid_argument(
+        fmt::format("unknown scale '{}' (expected paper or quick)", excerpt(a.scale)));
+  const std::vector<std::string> worlds =
+      a.world == "all" ? paper_worlds() : std::vector<std::string>{a.world};
+  for (const auto& w : worlds) world_definition(w);
+  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  OutputFolder folder(a.out);
+  nlohmann::ordered_json results = {{"experiment", "physical"},
+                                    {"rpb_version", RPB_VERSION},
+                                    {"scale", scale->name},
+                                    {"config", a.config},
+                                    {"seed", a.seed},
+                                    {"algorithms", physical_algorithms()},
+                                    {"worlds", nlohmann::ordered_json::object()}};
+  std::string csv = "world,algorithm,run,seed,mean_loss,mean_greedy_loss\n";
+  for (std::size_t wi = 0; wi < worlds.size(); ++wi) {
+    for (const std::string& algo : physical_algorithms()) {
+      RunArgs r;
+      r.world.world = worlds[wi];
+      r.world.dynamics = "force";
+      r.world.drift = physical_drift();
+      r.world.random_layout = true;
+      r.world.ticks_per_action = a.ticks_per_action;
+      r.algo = algo;
+      r.config = a.config;
+      r.prefs = "paper";
+      r.runs = a.runs > 0 ? a.runs : scale->comparison_runs;
+      r.episodes_per_pref = a.episodes > 0 ? a.episodes : scale->episodes;
+      r.window = scale->window;
+      r.eval_episodes = scale->eval_episodes;
+      r.tlo_thresholds = scale->tlo_thresholds;
+      r.max_offline_episodes = scale->convergence.max_episodes;
+      r.no_quality = true;
+      const CheckedRun checked = checked_run_config(r);
+      std::fprintf(stderr, "rpb experiment physical: %s %s, %d runs\n", worlds[wi].c_str(), algo.c_str(),
+                   r.runs);
+      const std::uint64_t base = derive_seed(a.seed, wi);  // paired: every algorithm meets the same seeds
+      const std::vector<RunResult> runs = run_set(checked.config, r.runs, base, jobs);
+      const Summary s = summarize(runs);
+      results["worlds"][worlds[wi]][algo] = {{"mean_loss", s.mean_loss.mean},
+                                             {"mean_loss_sd", s.mean_loss.sd},
+                                             {"mean_greedy_loss", s.mean_greedy_loss.mean},
+                                             {"mean_greedy_loss_sd", s.mean_greedy_loss.sd}};
+      if (algo == physical_algorithms().front())
+        results["worlds"][worlds[wi]]["physics"] =
+            physics_json(checked.config.world.physics, checked.config.world.drift);
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        double loss = 0, greedy = 0;
+        for (const double l : runs[i].loss) loss += l;
+        for (const double l : runs[i].greedy_loss) greedy += l;
+        const auto n = static_cast<double>(std::max<std::size_t>(1, runs[i].loss.size()));
+        const auto g = static_cast<double>(std::max<std::size_t>(1, runs[i].greedy_loss.size()));
+        csv += fmt::format("{},{},{},{},{},{}\n", worlds[wi], algo, i, runs[i].seed, loss / n, greedy / g);
+      }
+    }
+  }
+  const std::filesystem::path dir(folder.staging());
+  write_file_atomically((dir / "runs.csv").string(), csv);
+  write_file_atomically((dir / "results.json").string(), results.dump(2) + "\n");
+  folder.commit();
+  std::printf("wrote %s/{results.json,runs.csv}\n", a.out.c_str());
+  return 0;
+}
+
 int run_experiment(const ExperimentArgs& a) {
+  if (a.name == "physical") return run_physical(a);
+  if (a.name != "physical" && (a.runs > 0 || a.episodes > 0))
+    throw std::invalid_argument("--runs and --episodes-per-pref are for experiment physical only");
   ExperimentPlan plan{.scale = a.scale, .seed = a.seed, .ticks_per_action = a.ticks_per_action};
   const auto& names = experiment_names();
   if (a.name == "all")
@@ -409,7 +497,8 @@ std::function<int()> add_experiment_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("experiment", "Run one of the paper's experiments (resumable, shardable)");
   cmd->add_option(
          "name", args->name,
-         "phi, robustness, distance, stationary, nonstationary, baselines, init, or all (the first six)")
+         "phi, robustness, distance, stationary, nonstationary, baselines, init, physical (the comparison "
+         "under drifting force dynamics), or all (the first six)")
       ->required();
   cmd->add_option("--config", args->config,
                   "paper (the paper's settings; the verdicts rest on it) or tuned (this project's)")
@@ -431,6 +520,11 @@ std::function<int()> add_experiment_commands(CLI::App& app) {
   cmd->add_option("--ticks-per-action", args->ticks_per_action, "Physics ticks per action (bullet)")
       ->check(count_in(1, kMaxTicksPerAction))
       ->capture_default_str();
+  cmd->add_option("--runs", args->runs, "physical only: runs per algorithm and world (default: the scale's)")
+      ->check(count_in(1, kMaxRuns));
+  cmd->add_option("--episodes-per-pref", args->episodes,
+                  "physical only: episodes per preference (default: the scale's)")
+      ->check(count_in(1, kMaxEpisodesPerPreference));
   cmd->add_option("--out", args->out, "Output folder")->required()->check(kPath);
 
   auto merge_out = std::make_shared<std::string>();
