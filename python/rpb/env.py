@@ -40,7 +40,10 @@ def world_args(world: str | None = None, **options) -> _rpb.WorldArgs:
 
     Every option of ``rpb simulate``'s world options is a keyword, with ``-`` written ``_``:
     ``backend``, ``map``, ``nonstationary``, ``relocate_every``, ``relocate_fraction``,
-    ``random_layout``, ``fixed_start``, ``state`` and ``ticks_per_action``.
+    ``random_layout``, ``fixed_start``, ``state``, ``ticks_per_action``, and the dynamics:
+    ``dynamics`` ("servo" or "force"), ``action_seconds``, ``mass``, ``thrust``, ``friction``,
+    ``restitution``, ``direction_noise``, ``magnitude_noise``, ``still_speed``, ``current``,
+    ``velocity_state`` ("on" or "off") and ``drift`` (a list of "PARAMETER=LOW:HIGH,every=N").
     """
     args = _rpb.WorldArgs()
     if world is not None:

@@ -191,7 +191,19 @@ void bind_worlds(py::module_& m) {
       .def_readwrite("random_layout", &WorldArgs::random_layout)
       .def_readwrite("fixed_start", &WorldArgs::fixed_start)
       .def_readwrite("state", &WorldArgs::state)
-      .def_readwrite("ticks_per_action", &WorldArgs::ticks_per_action);
+      .def_readwrite("ticks_per_action", &WorldArgs::ticks_per_action)
+      .def_readwrite("action_seconds", &WorldArgs::action_seconds)
+      .def_readwrite("mass", &WorldArgs::mass)
+      .def_readwrite("dynamics", &WorldArgs::dynamics)
+      .def_readwrite("thrust", &WorldArgs::thrust)
+      .def_readwrite("friction", &WorldArgs::friction)
+      .def_readwrite("restitution", &WorldArgs::restitution)
+      .def_readwrite("direction_noise", &WorldArgs::direction_noise)
+      .def_readwrite("magnitude_noise", &WorldArgs::magnitude_noise)
+      .def_readwrite("still_speed", &WorldArgs::still_speed)
+      .def_readwrite("current", &WorldArgs::current)
+      .def_readwrite("drift", &WorldArgs::drift)
+      .def_readwrite("velocity_state", &WorldArgs::velocity_state);
 
   m.def("world_names", &world_names, "The registered worlds, in the order `rpb worlds` lists them");
   m.def("world_info", [](const std::string& name) {

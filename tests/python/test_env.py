@@ -222,3 +222,25 @@ print('ok')
 """
     r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=dict(os.environ))
     assert r.returncode == 0 and r.stdout.strip() == "ok", r.stderr
+
+
+def test_force_dynamics_from_python_replays_and_reports_its_physics_errors():
+    # The same keywords as the command line's: a seed replays, the state holds the velocity class.
+    def trajectory():
+        env = rpb.make("dst", dynamics="force", friction=3.0, current=0.05, drift=["thrust=10:20,every=2"])
+        obs, _ = env.reset(seed=3)
+        out = [obs]
+        for action in [EAST, EAST, SOUTH, EAST, SOUTH, SOUTH]:
+            obs, reward, terminated, truncated, _ = env.step(action)
+            out.append((obs, tuple(reward), terminated, truncated))
+            if terminated or truncated:
+                break
+        return env, out
+
+    env, first = trajectory()
+    assert first == trajectory()[1]
+    assert env.observation_space.n == 110 * 5
+    with pytest.raises(ValueError, match="force dynamics needs the bullet backend"):
+        rpb.make("dst", dynamics="force", backend="grid")
+    with pytest.raises(ValueError, match="unknown dynamics 'jet'"):
+        rpb.make("dst", dynamics="jet")
