@@ -18,6 +18,7 @@
 #include "rpb/render/episode_video.h"
 #include "rpb/render/video.h"
 #include "rpb/worlds/input.h"
+#include "scenario.h"
 
 namespace rpb::app {
 namespace {
@@ -231,6 +232,7 @@ std::function<int()> add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Film episodes of a policy as an MP4 video (OSMesa + OpenCV)");
   add_world_options(*cmd, args->world);
+  add_scenario_option(*cmd, args->world);
   cmd->add_option("--policy", args->policy,
                   "A coverage set or policy file written by rpb run (policies/run-NNN.rpbcs)")
       ->check(kPath);
@@ -271,7 +273,11 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--samples", args->samples, "Multisampling: 4 or 1 (none)")->capture_default_str();
   cmd->add_flag("--no-shadows", args->no_shadows, "Draw without the shadow map");
-  return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    use_scenario(*cmd, args->world, &args->seed);
+    return execute(*args);
+  };
 }
 
 }  // namespace rpb::app
