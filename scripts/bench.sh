@@ -7,7 +7,8 @@ rpb="$root/build/apps/rpb"
 repeats=${1:-5}
 seconds=${2:-1}
 printf '%-11s %-7s %-20s %15s\n' world backend measure median_steps_per_s
-for world in sar dst dst-convex rg; do
+# Every registered world (rpb worlds lists them, one row each after its header).
+for world in $("$rpb" worlds | awk 'NR > 1 { print $1 }'); do
   for backend in grid bullet; do
     for learn in "" --learn; do
       rates=()

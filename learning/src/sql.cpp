@@ -24,10 +24,10 @@ std::optional<InitialValues> parse_initial_values(std::string_view text) {
   if (text == "optimistic") return InitialValues{.kind = InitKind::kOptimistic};
   if (text == "zero") return InitialValues{.kind = InitKind::kZero};
   if (text == "random") return InitialValues{.kind = InitKind::kRandom};
-  constexpr std::string_view prefix = "random:";
-  if (!text.starts_with(prefix)) return std::nullopt;
+  constexpr std::string_view kPrefix = "random:";
+  if (!text.starts_with(kPrefix)) return std::nullopt;
   if (text == "random:bounds") return InitialValues{.kind = InitKind::kRandom, .bounds = true};
-  const std::string_view range = text.substr(prefix.size());
+  const std::string_view range = text.substr(kPrefix.size());
   const auto comma = range.find(',');
   if (comma == std::string_view::npos) return std::nullopt;
   const auto low = parse_number(range.substr(0, comma)), high = parse_number(range.substr(comma + 1));

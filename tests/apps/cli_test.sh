@@ -25,7 +25,8 @@ expect_error() {
 
 # The worlds table.
 out=$("$rpb" worlds) || fail "worlds exited non-zero"
-for w in sar dst dst-convex rg; do grep -qE "^$w +" <<<"$out" && pass || fail "worlds does not list $w"; done
+# Every canonical map's world is listed.
+for m in "$(dirname "$0")"/../../maps/*.map; do w=$(basename "$m" .map); grep -qE "^$w +" <<<"$out" && pass || fail "worlds does not list $w"; done
 grep -qE '^dst +time,treasure +110 +4 +100' <<<"$out" && pass || fail "dst row: $out"
 grep -qE '^rg +resources,enemy ' <<<"$out" && pass || fail "rg objectives"
 grep -qE '^sar +fire,time ' <<<"$out" && pass || fail "sar objectives"
