@@ -114,7 +114,8 @@ Golden play(const GoldenArgs& a) {
         ep.returns[static_cast<std::size_t>(k)] += r.reward[k];
       }
       h.add(static_cast<std::uint64_t>(r.terminated) | static_cast<std::uint64_t>(r.truncated) << 1);
-      const Body& agent = world->snapshot().bodies.back();
+      const Snapshot snapshot = world->snapshot();
+      const Body& agent = snapshot.bodies.back();
       h.add(agent.x).add(agent.y);
       ep.step_hashes += hex(h.value() >> 32, 8);
       ++ep.steps;

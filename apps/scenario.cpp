@@ -208,14 +208,27 @@ const std::map<std::string, Copy>& copies() {
 
 Scenario parse_scenario(const std::string& text, const std::string& path) {
   Scenario s{.path = path};
+  // The JSON parser's complaint, on the line that holds byte `at`.
+  const auto not_json = [&](std::size_t at, const std::string& what) {
+    at = std::min(at, text.size());
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    return InputError(fmt::format("{}:{}: not valid JSON: {}", quote_path(path), line, safe_line(what, 160)));
+  };
   try {
     s.contents = Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
     std::string what = e.what();
     if (const auto colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
-    throw InputError(fmt::format("{}:{}: not valid JSON: {}", quote_path(path), line, safe_line(what, 160)));
+    throw not_json(e.byte == 0 ? 0 : e.byte - 1, what);
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond double's range ("number overflow parsing '1e999'") comes without a byte
+    // position: the line is the first that holds the quoted number.
+    std::string what = e.what();
+    if (const auto close = what.find("] "); close != std::string::npos) what = what.substr(close + 2);
+    std::size_t at = 0;
+    if (const auto open = what.find('\''), end = what.rfind('\''); open != std::string::npos && end > open)
+      at = text.find(what.substr(open + 1, end - open - 1));
+    throw not_json(at, what);
   }
   const Reader r(path, text);
   if (!s.contents.is_object()) r.fail("", "a scenario is a JSON object");

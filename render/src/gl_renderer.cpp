@@ -181,8 +181,9 @@ Mesh upload(const std::vector<float>& data) {
                GL_STATIC_DRAW);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glEnableVertexAttribArray(0);
+  // OpenGL takes the attribute's byte offset in the bound buffer as a pointer.
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                        reinterpret_cast<void*>(3 * sizeof(float)));
+                        reinterpret_cast<void*>(3 * sizeof(float)));  // NOLINT(performance-no-int-to-ptr)
   glEnableVertexAttribArray(1);
   m.count = static_cast<GLsizei>(data.size() / 6);
   return m;

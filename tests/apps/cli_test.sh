@@ -230,6 +230,8 @@ expect_error "scenario unknown key" "bad2.json:3: unknown key 'gravity'" simulat
 printf '{\n  "world": "dst",\n  "dynamics": "force",,\n}\n' >"$tmp/bad3.json"
 expect_error "scenario syntax" "bad3.json:3: not valid JSON" simulate --scenario "$tmp/bad3.json"
 printf '{\n  "world": "mars"\n}\n' >"$tmp/bad4.json"
+printf '{\n  "world": "dst",\n  "physics": {"mass": 1e3084}\n}\n' >"$tmp/bad5.json"
+expect_error "scenario number beyond double" "bad5.json:3: not valid JSON: number overflow parsing '1e3084'" simulate --scenario "$tmp/bad5.json"
 expect_error "scenario unknown world" "bad4.json:2: 'world' is 'mars'" simulate --scenario "$tmp/bad4.json"
 
 # Golden runs: a replay of the same scenario is identical (exit 0); a changed behaviour is found

@@ -23,7 +23,8 @@ WorldOptions force_options(const std::string& world, double noise = 0.0) {
 }
 
 Point agent(const World& world) {
-  const Body& a = world.snapshot().bodies.back();
+  const Snapshot snapshot = world.snapshot();  // a temporary's bodies would not outlive the line
+  const Body& a = snapshot.bodies.back();
   return {a.x, a.y};
 }
 
