@@ -206,13 +206,18 @@ const std::map<std::string, Copy>& copies() {
 
 }  // namespace
 
+// The bytes of the JSON parser's complaint a message quotes: escaped, each may take four, and
+// the message stays within one line of 400 bytes (docs/reliability.md).
+constexpr std::size_t kJsonComplaintBytes = 80;
+
 Scenario parse_scenario(const std::string& text, const std::string& path) {
   Scenario s{.path = path};
   // The JSON parser's complaint, on the line that holds byte `at`.
   const auto not_json = [&](std::size_t at, const std::string& what) {
     at = std::min(at, text.size());
     const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
-    return InputError(fmt::format("{}:{}: not valid JSON: {}", quote_path(path), line, safe_line(what, 160)));
+    return InputError(fmt::format("{}:{}: not valid JSON: {}", quote_path(path), line,
+                                  safe_line(what, kJsonComplaintBytes)));
   };
   try {
     s.contents = Json::parse(text);
