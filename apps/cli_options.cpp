@@ -62,7 +62,8 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
       ->check(kFraction)
       ->capture_default_str();
   cmd.add_flag("--random-layout", args.random_layout, "Draw a random layout from the seed");
-  cmd.add_flag("--fixed-start", args.fixed_start, "Keep the map's start (a world that draws a start per run otherwise)");
+  cmd.add_flag("--fixed-start", args.fixed_start,
+               "Keep the map's start (a world that draws a start per run otherwise)");
   cmd.add_option("--state", args.state, "State encoding: markov (default) or paper (the paper's tuples)");
   cmd.add_option("--ticks-per-action", args.ticks_per_action, "Physics ticks per action (bullet)")
       ->check(count_in(1, kMaxTicksPerAction))
