@@ -15,21 +15,6 @@ constexpr double kWallHeight = 1.0;                      // the outer wall's bod
 constexpr double kFill = 0.96;                           // the share of the frame the world spans
 constexpr double kFollowCells = 7.0;                     // cells across the follow view
 
-Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                        const Eigen::Vector3d& up) {
-  const Eigen::Vector3d f = (target - eye).normalized();
-  const Eigen::Vector3d s = f.cross(up).normalized();
-  const Eigen::Vector3d u = s.cross(f);
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<1, 3>(0, 0) = s.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -s.dot(eye);
-  m(1, 3) = -u.dot(eye);
-  m(2, 3) = f.dot(eye);
-  return m;
-}
-
 Eigen::Matrix4d perspective(double fovy, double aspect, double near, double far) {
   const double t = 1.0 / std::tan(fovy / 2);
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
@@ -80,6 +65,21 @@ void ndc_box(const Eigen::Matrix4d& pv, int rows, int cols, double& x0, double& 
 }
 
 }  // namespace
+
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                        const Eigen::Vector3d& up) {
+  const Eigen::Vector3d f = (target - eye).normalized();
+  const Eigen::Vector3d s = f.cross(up).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
 
 Eigen::Vector2d Camera::project(double x, double y, double z) const {
   const Eigen::Vector4d clip = projection * view * Eigen::Vector4d(x, y, z, 1);

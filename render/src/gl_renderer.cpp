@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 
+#include "rpb/render/camera.h"
 #include "rpb/render/renderer.h"
 
 namespace rpb::render {
@@ -212,21 +213,6 @@ GLuint link(const char* vertex, const char* fragment) {
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) throw RenderError("shader program does not link");
   return program;
-}
-
-Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                        const Eigen::Vector3d& up) {
-  const Eigen::Vector3d f = (target - eye).normalized();
-  const Eigen::Vector3d s = f.cross(up).normalized();
-  const Eigen::Vector3d u = s.cross(f);
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<1, 3>(0, 0) = s.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -s.dot(eye);
-  m(1, 3) = -u.dot(eye);
-  m(2, 3) = f.dot(eye);
-  return m;
 }
 
 Eigen::Vector3d light_direction() {

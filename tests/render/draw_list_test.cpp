@@ -126,7 +126,9 @@ TEST(DrawList, TreasuresCarryTheirValuesAndCarriedResourcesRideOnTheAgent) {
   EXPECT_EQ(chests, 10);
   // The rock: its tops unlike its sides.
   for (const DrawItem& it : d.items) {
-    if (it.kind == BodyKind::kWall) EXPECT_NE(it.top, it.colour);
+    if (it.kind == BodyKind::kWall) {
+      EXPECT_NE(it.top, it.colour);
+    }
   }
 
   auto rg = make_world({.name = "rg", .backend = Backend::kGrid});

@@ -22,6 +22,10 @@ struct Camera {
   Eigen::Vector2d project(double x, double y, double z) const;
 };
 
+/// The view matrix of an eye at `eye` looking at `target` with `up` upwards (OpenGL's convention:
+/// the eye looks down its -z axis).
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up);
+
 /// The kinds of view `rpb render --view` offers.
 enum class View { kOblique, kTop, kFollow };
 
