@@ -13,6 +13,19 @@ namespace {
 // contact) does not leave the other threads idle, and at most 256 so that blocks stay short.
 int block_size(int count, int threads) { return std::clamp(count / (4 * threads), 1, 256); }
 
+// How far ahead of the world it steps a thread prefetches: the first kPrefetchLines cache lines
+// of the world object (its vtable pointer and the members a step reads first), then, once they
+// are in, what World::prefetch asks for.
+constexpr int kPrefetchObject = 4;
+constexpr int kPrefetchStep = 2;
+constexpr int kPrefetchLines = 4;
+constexpr int kCacheLine = 64;
+
+void prefetch_lines(const void* object) {
+  const auto* p = static_cast<const char*>(object);
+  for (int line = 0; line < kPrefetchLines; ++line) __builtin_prefetch(p + line * kCacheLine);
+}
+
 }  // namespace
 
 WorldBatch::WorldBatch(const WorldOptions& options, int count, int threads) : pool_(threads) {
@@ -60,6 +73,8 @@ void WorldBatch::step(std::span<const std::int64_t> actions, const BatchOutput& 
   pool_.run(size(), block_, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const auto k = static_cast<std::size_t>(i);
+      if (i + kPrefetchObject < end) prefetch_lines(worlds_[k + kPrefetchObject].get());
+      if (i + kPrefetchStep < end) worlds_[k + kPrefetchStep]->prefetch();
       World& w = *worlds_[k];
       double* reward = &out.rewards[k * m];
       if (ended_[k]) {  // next-step autoreset

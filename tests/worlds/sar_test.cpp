@@ -1,8 +1,14 @@
 // Search and Rescue: death times, rescues, fire and the obstacle penalty.
 #include "rpb/worlds/sar.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "rpb/worlds/map_file.h"
 #include "world_testing.h"
 
 namespace rpb {
@@ -120,6 +126,47 @@ TEST_P(SearchAndRescue, RescuingEveryVictimEndsTheEpisode) {
   world->step(kEast);
   world->step(kEast);
   EXPECT_TRUE(world->step(kEast).terminated);
+}
+
+// The grid backend keeps short patrol cycles as a table and computes long ones at each move
+// (docs/worlds.md, "Speed"): both must put the fire where its path and period say. A fire on a
+// top row patrols from column 1 one cell every `period` actions; the agent steps east twice (to
+// column 2) and then bumps north, staying there. Column 2 is the path's second cell, so the fire
+// is there at steps t with floor(t / period) = 1 modulo the cycle 2 (cells - 1), or the
+// cycle minus 1 (on its way back): listed by hand below.
+TEST(SarWorld, PatrollingFireIsWherePathAndPeriodSayForShortAndLongCycles) {
+  struct Case {
+    int cells;                  // path length (columns 1 .. cells)
+    int period;                 // actions per cell
+    std::vector<int> on_agent;  // steps 3 .. 24 at which the fire is in column 2
+  };
+  const std::vector<Case> cases = {
+      // cycle 2 x 2 x 3 = 12 actions (a table): in column 2 at [3, 6), [9, 12), [15, 18), [21, 24).
+      {.cells = 3, .period = 3, .on_agent = {3, 4, 5, 9, 10, 11, 15, 16, 17, 21, 22, 23}},
+      // cycle 2 x 44 x 12 = 1056 actions (beyond the table): in column 2 at [12, 24).
+      {.cells = 45, .period = 12, .on_agent = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23}},
+  };
+  for (const Case& c : cases) {
+    std::string path;
+    for (int col = 1; col <= c.cells; ++col) path += (col > 1 ? ";" : "") + fmt::format("0,{}", col);
+    const auto width = static_cast<std::size_t>(c.cells + 2);  // S, the path, one more cell
+    const std::string text =
+        fmt::format("world sar\nmap\nSF{}\n{}V\nend\nat 0 1 path={} period={}\n", std::string(width - 2, '.'),
+                    std::string(width - 1, '.'), path, c.period);
+    auto world = make_world({.name = "sar",
+                             .backend = Backend::kGrid,
+                             .layout = parse_map(text, "patrol.map"),
+                             .fixed_start = true});
+    world->reset(1);
+    EXPECT_TRUE(world->step(0).events & kEventFire)
+        << "step 1: the fire is in column 1 until its period ends";
+    EXPECT_FALSE(world->step(0).events & kEventFire) << "step 2: column 2, the fire still in column 1";
+    for (int t = 3; t <= 24; ++t) {
+      const bool expected = std::find(c.on_agent.begin(), c.on_agent.end(), t) != c.on_agent.end();
+      EXPECT_EQ((world->step(2).events & kEventFire) != 0, expected)
+          << "period " << c.period << " step " << t;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, SearchAndRescue, ::testing::Values(Backend::kGrid, Backend::kBullet),

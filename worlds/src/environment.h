@@ -20,14 +20,14 @@ template <class Rules, class Motion>
 class Environment final : public World {
  public:
   Environment(const WorldDefinition& definition, const WorldOptions& options, Layout base, bool random_start)
-      : options_(options),
+      : motion_(options.physics),
+        options_(options),
         look_(definition.look),
         relocation_(definition.relocation),
         base_(std::move(base)),
         layout_(base_),
         model_(Rules::model(layout_, options.state)),
         spec_(make_spec(definition)),
-        motion_(options.physics),
         random_start_(random_start) {
     motion_.load(layout_);
     physics_ = options_.physics;
@@ -73,6 +73,14 @@ class Environment final : public World {
   }
 
   StepResult step(int action) override { return advance(action, nullptr); }
+
+  // The members a step reads come first, within the lines WorldBatch prefetches before it calls
+  // this; this asks for the rest and for the motion's tables.
+  void prefetch() const override {
+    __builtin_prefetch(&model_);
+    __builtin_prefetch(&spec_.step_limit);
+    motion_.prefetch();
+  }
 
   StepResult step_observed(int action, const TickObserver& observer) override {
     return advance(action, &observer);
@@ -229,6 +237,13 @@ class Environment final : public World {
     motion_.load(layout_);
   }
 
+  // What every step reads, first (prefetch() above).
+  Motion motion_;
+  std::int64_t step_ = 0;
+  bool running_ = false;
+  typename Rules::State state_{};
+  typename Rules::State before_{};                 // the state before the last action
+  std::vector<std::pair<double, Point>> samples_;  // the agent's path during the last observed action
   WorldOptions options_;
   WorldLook look_;
   RelocationPolicy relocation_;
@@ -236,16 +251,10 @@ class Environment final : public World {
   Layout layout_;
   typename Rules::Model model_;
   WorldSpec spec_;
-  Motion motion_;
   bool random_start_;
   Rng rng_;
-  typename Rules::State state_{};
-  typename Rules::State before_{};                 // the state before the last action
-  std::vector<std::pair<double, Point>> samples_;  // the agent's path during the last observed action
   std::int64_t episode_ = 0;
-  std::int64_t step_ = 0;
   std::uint32_t episode_events_ = 0;
-  bool running_ = false;
   PhysicsSettings physics_;  // the physics in force now (drift changes it)
   // The stream of the motion's noise under a seeded reset's seed (derive_seed, rng.h).
   static constexpr std::uint64_t kMotionNoiseStream = 0x6d6f74696f6eULL;

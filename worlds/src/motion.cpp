@@ -5,21 +5,38 @@
 
 namespace rpb {
 
+namespace {
+
+// The longest patrol cycle (actions) that GridMotion keeps as a table; a longer one (a long path
+// or a slow period) is computed at each move.
+constexpr std::int64_t kPatrolTableCells = 1024;
+
+}  // namespace
+
 void GridMotion::load(const Layout& layout) {
   layout_ = &layout;
-  next_.assign(static_cast<std::size_t>(layout.cell_count()) * kActionCount, 0);
-  for (int c = 0; c < layout.cell_count(); ++c)
-    for (int a = 0; a < kActionCount; ++a)
-      next_[static_cast<std::size_t>(c) * kActionCount + static_cast<std::size_t>(a)] =
-          grid_move(layout, c, a, 0).cell;
-  static_mask_.assign(static_cast<std::size_t>(layout.cell_count()), 0);
-  moving_.clear();
+  std::vector<std::uint64_t> fixed(static_cast<std::size_t>(layout.cell_count()), 0);
+  patrols_.clear();
   for (std::size_t i = 0; i < layout.items.size(); ++i) {
     const Item& item = layout.items[i];
-    if (item.moves())
-      moving_.push_back(static_cast<int>(i));
-    else
-      static_mask_[static_cast<std::size_t>(item.cell)] |= std::uint64_t{1} << i;
+    if (!item.moves()) {
+      fixed[static_cast<std::size_t>(item.cell)] |= std::uint64_t{1} << i;
+      continue;
+    }
+    const std::int64_t cycle =
+        std::int64_t{item.period} * 2 * (static_cast<std::int64_t>(item.path.size()) - 1);
+    const int length = cycle <= kPatrolTableCells ? static_cast<int>(cycle) : 0;
+    patrols_.push_back(static_cast<int>(i));
+    patrols_.push_back(length);
+    for (int t = 0; t < length; ++t) patrols_.push_back(item_cell_at(item, t));
+  }
+  moves_.assign(static_cast<std::size_t>(layout.cell_count()) * kActionCount, {});
+  for (int c = 0; c < layout.cell_count(); ++c) {
+    for (int a = 0; a < kActionCount; ++a) {
+      const int to = grid_move(layout, c, a, 0).cell;
+      moves_[static_cast<std::size_t>(c) * kActionCount + static_cast<std::size_t>(a)] = {
+          .fixed = fixed[static_cast<std::size_t>(to)], .cell = to};
+    }
   }
 }
 
@@ -28,12 +45,19 @@ void GridMotion::place(int cell, std::int64_t) { cell_ = cell; }
 Move GridMotion::move(int action, std::int64_t step, const TickObserver* observer) {
   // grid_move, from the cache: the cell never depends on time, fixed items never move.
   const int from = cell_;
-  cell_ = next_[static_cast<std::size_t>(from) * kActionCount + static_cast<std::size_t>(action)];
+  const Next& next = moves_[static_cast<std::size_t>(from) * kActionCount + static_cast<std::size_t>(action)];
+  cell_ = next.cell;
   if (observer) (*observer)(1.0, agent_position());
-  std::uint64_t touched = static_mask_[static_cast<std::size_t>(cell_)];
-  for (const int i : moving_)
-    if (item_cell_at(layout_->items[static_cast<std::size_t>(i)], step + 1) == cell_)
-      touched |= std::uint64_t{1} << i;
+  std::uint64_t touched = next.fixed;
+  const auto t = static_cast<std::uint64_t>(step + 1);
+  for (std::size_t k = 0; k < patrols_.size();) {
+    const int item = patrols_[k];
+    const auto length = static_cast<std::uint64_t>(patrols_[k + 1]);
+    const int at = length > 0 ? patrols_[k + 2 + t % length]
+                              : item_cell_at(layout_->items[static_cast<std::size_t>(item)], step + 1);
+    if (at == cell_) touched |= std::uint64_t{1} << item;
+    k += 2 + length;
+  }
   return {.from = from, .cell = cell_, .touched = touched};
 }
 

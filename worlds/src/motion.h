@@ -41,6 +41,11 @@ class GridMotion {
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const { return cell_center(*layout_, cell_); }
+  /// Starts loading what move() reads (World::prefetch).
+  void prefetch() const {
+    __builtin_prefetch(moves_.data() + static_cast<std::size_t>(cell_) * kActionCount);
+    __builtin_prefetch(patrols_.data());
+  }
   Point item_position(const Item& item, std::int64_t step) const {
     return cell_center(*layout_, item_cell_at(item, step));
   }
@@ -48,9 +53,17 @@ class GridMotion {
  private:
   const Layout* layout_ = nullptr;
   int cell_ = 0;
-  std::vector<int> next_;                   // cell * 4 + action -> grid_move's cell
-  std::vector<std::uint64_t> static_mask_;  // per cell: the items that never move and are there
-  std::vector<int> moving_;                 // indices of moving items
+  // grid_move's cell, and the items that never move and are there: one line read per move.
+  struct Next {
+    std::uint64_t fixed = 0;
+    int cell = 0;
+  };
+  std::vector<Next> moves_;  // cell * 4 + action
+  // The moving items' patrols, one record after another: the item's index, the length L of its
+  // cycle (period x back-and-forth path) and its cell at steps 0 .. L - 1 (item_cell_at is
+  // periodic in L), so that a move reads a cell instead of dividing twice per item; L is 0 (no
+  // cells, computed at each move) for a cycle over kPatrolTableCells.
+  std::vector<int> patrols_;
 };
 
 /// The Bullet model.
@@ -65,6 +78,7 @@ class BulletMotion {
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const;
+  void prefetch() const {}
   Point item_position(const Item& item, std::int64_t step) const {
     return item_position_at(*layout_, item, static_cast<double>(step));
   }
@@ -95,6 +109,7 @@ class ForceMotion {
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const { return {disc_.position().x, disc_.position().y}; }
+  void prefetch() const {}
   Point item_position(const Item& item, std::int64_t step) const {
     return item_position_at(*layout_, item, static_cast<double>(step));
   }

@@ -37,13 +37,6 @@ int SarRules::start_state(const Model& m, const State& s, int cell) {
   return encode(m, s, cell, false, false, false);
 }
 
-double SarRules::death_hazard(std::int64_t t) {
-  // A death time uniform on [kDeathMin, kDeathMax], given that it is not before t: 1 / (kDeathMax - t + 1).
-  if (t < kDeathMin) return 0.0;
-  if (t >= kDeathMax) return 1.0;
-  return 1.0 / static_cast<double>(kDeathMax - t + 1);
-}
-
 void SarRules::describe(const Model& m, const State& s, std::vector<Body>& items) {
   for (std::size_t v = 0; v < m.victims.size(); ++v) {
     const unsigned bit = 1u << v;

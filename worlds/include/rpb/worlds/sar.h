@@ -53,7 +53,13 @@ struct SarRules {
   /// The discrete state at the start cell.
   static int start_state(const Model& model, const State& state, int cell);
   /// The probability that a victim still waiting after action t - 1 dies at action t.
-  static double death_hazard(std::int64_t t);
+  /// Inline, so that a world's step (whose chance ignores it) does not compute it.
+  static constexpr double death_hazard(std::int64_t t) {
+    // A death time uniform on [kDeathMin, kDeathMax], given that it is not before t: 1 / (kDeathMax - t + 1).
+    if (t < kDeathMin) return 0.0;
+    if (t >= kDeathMax) return 1.0;
+    return 1.0 / static_cast<double>(kDeathMax - t + 1);
+  }
 
   /// The transition of one action; `step` counts the actions taken, this one included.
   template <class Chance>

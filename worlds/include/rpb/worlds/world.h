@@ -129,6 +129,10 @@ class World {
   virtual std::uint32_t episode_events() const = 0;
   /// Moves the agent to `cell` at rest, keeping the episode's other state (for tests and tools).
   virtual void teleport(int cell) = 0;
+  /// Asks the processor to start loading what the next step() reads, so that a caller stepping
+  /// many worlds in turn (WorldBatch) overlaps one world's memory latency with another's work.
+  /// Changes nothing observable; the default does nothing.
+  virtual void prefetch() const {}
 };
 
 /// Which motion model a world uses.
