@@ -34,6 +34,8 @@ CLI::Validator real_in(double low, double high, bool closed_low) {
       fmt::format("{}{},{}]", closed_low ? "[" : "(", low, high));
 }
 
+CLI::Validator real_in(const RealRange& range) { return real_in(range.low, range.high, range.closed_low); }
+
 const CLI::Validator kCount = count_in(0, std::numeric_limits<std::uint64_t>::max());
 const CLI::Validator kPositiveCount = count_in(1, std::numeric_limits<int>::max());
 const CLI::Validator kPositiveReal(
@@ -59,7 +61,7 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
       ->check(kPositiveCount)
       ->capture_default_str();
   cmd.add_option("--relocate-fraction", args.relocate_fraction, "Fraction of objects that move")
-      ->check(kFraction)
+      ->check(real_in(kRelocateFractionRange))
       ->capture_default_str();
   cmd.add_flag("--random-layout", args.random_layout, "Draw a random layout from the seed");
   cmd.add_flag("--fixed-start", args.fixed_start,
@@ -70,41 +72,41 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
       ->capture_default_str();
   cmd.add_option("--action-seconds", args.action_seconds,
                  "Simulated duration of one action, seconds (bullet)")
-      ->check(real_in(0, kMaxActionSeconds, false))
+      ->check(real_in(kActionSecondsRange))
       ->capture_default_str();
   cmd.add_option("--mass", args.mass, "Agent mass, kilograms (bullet)")
-      ->check(real_in(0, kMaxPhysicalValue, false))
+      ->check(real_in(kMassRange))
       ->capture_default_str();
   cmd.add_option("--dynamics", args.dynamics,
                  "How an action moves the agent (bullet): servo (to the next cell centre, the paper's "
                  "MOMDPs) or force (thrust, momentum, friction, bounces)")
       ->capture_default_str();
   cmd.add_option("--thrust", args.thrust, "Force dynamics: thrust of an action, newtons")
-      ->check(real_in(0, kMaxPhysicalValue, true))
+      ->check(real_in(kNonNegativePhysicalRange))
       ->capture_default_str();
   cmd.add_option("--friction", args.friction, "Force dynamics: linear floor friction rate, 1/s")
-      ->check(real_in(0, kMaxPhysicalValue, true))
+      ->check(real_in(kNonNegativePhysicalRange))
       ->capture_default_str();
   cmd.add_option("--restitution", args.restitution,
                  "Force dynamics: rebound off walls and obstacles, in [0, 1]")
-      ->check(kUnitInterval)
+      ->check(real_in(kRestitutionRange))
       ->capture_default_str();
   cmd.add_option("--direction-noise", args.direction_noise,
                  "Force dynamics: half-width of the uniform thrust-direction error, radians")
-      ->check(real_in(0, kMaxDirectionNoise, true))
+      ->check(real_in(kDirectionNoiseRange))
       ->capture_default_str();
   cmd.add_option("--magnitude-noise", args.magnitude_noise,
                  "Force dynamics: half-width of the uniform relative thrust error, in [0, 1)")
-      ->check(real_in(0, kMaxMagnitudeNoise, true))
+      ->check(real_in(kMagnitudeNoiseRange))
       ->capture_default_str();
   cmd.add_option("--still-speed", args.still_speed,
                  "Force dynamics: speed below which the agent counts as still, m/s")
-      ->check(real_in(0, kMaxPhysicalValue, true))
+      ->check(real_in(kNonNegativePhysicalRange))
       ->capture_default_str();
   cmd.add_option(
          "--current", args.current,
          "Force dynamics: an eastward floor current growing with depth below the top row, m/s per metre")
-      ->check(real_in(-kMaxPhysicalValue, kMaxPhysicalValue, true))
+      ->check(real_in(kCurrentRange))
       ->capture_default_str();
   cmd.add_option(
       "--drift", args.drift,

@@ -16,6 +16,8 @@ namespace rpb::app {
 CLI::Validator count_in(std::uint64_t min, std::uint64_t max);
 /// A finite real number x with `low` < x <= `high`, or `low` <= x <= `high` when `closed_low`.
 CLI::Validator real_in(double low, double high, bool closed_low);
+/// A finite real number in `range` (command_limits.h).
+CLI::Validator real_in(const RealRange& range);
 
 /// A whole number >= 0 of 64 bits (seeds).
 extern const CLI::Validator kCount;

@@ -38,4 +38,30 @@ inline constexpr double kMaxDirectionNoise = 1.5707963267948966;
 /// The largest relative thrust-magnitude noise (below 1: a thrust never reverses).
 inline constexpr double kMaxMagnitudeNoise = 0.999;
 
+/// The values a real-valued setting takes: low < x <= high, or low <= x <= high when `closed_low`.
+/// The command line's validators (real_in, cli_options.h) and the scenario file's reader
+/// (scenario.h) check the same ranges, so a value one accepts the other accepts too.
+struct RealRange {
+  double low = 0;
+  double high = 0;
+  bool closed_low = true;
+};
+
+/// --action-seconds, "physics.action_seconds": a positive duration, seconds.
+inline constexpr RealRange kActionSecondsRange{0, kMaxActionSeconds, false};
+/// --mass, "physics.mass": a positive mass, kilograms.
+inline constexpr RealRange kMassRange{0, kMaxPhysicalValue, false};
+/// --thrust, --friction, --still-speed and their keys: zero or more.
+inline constexpr RealRange kNonNegativePhysicalRange{0, kMaxPhysicalValue, true};
+/// --restitution, "physics.restitution".
+inline constexpr RealRange kRestitutionRange{0, 1, true};
+/// --direction-noise, "physics.direction_noise", radians.
+inline constexpr RealRange kDirectionNoiseRange{0, kMaxDirectionNoise, true};
+/// --magnitude-noise, "physics.magnitude_noise".
+inline constexpr RealRange kMagnitudeNoiseRange{0, kMaxMagnitudeNoise, true};
+/// --current, "physics.current", m/s per metre: either direction.
+inline constexpr RealRange kCurrentRange{-kMaxPhysicalValue, kMaxPhysicalValue, true};
+/// --relocate-fraction, "nonstationary.fraction": a fraction in (0, 1].
+inline constexpr RealRange kRelocateFractionRange{0, 1, false};
+
 }  // namespace rpb::app

@@ -23,6 +23,7 @@
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/registry.h"
 #include "run_config.h"
+#include "scenario.h"
 
 namespace rpb::app {
 namespace {
@@ -154,9 +155,32 @@ struct ExperimentArgs {
   std::string sweeps;
   std::string out;
   int ticks_per_action = PhysicsSettings{}.ticks_per_action;
-  int runs = 0;      // physical: runs per algorithm and world (0: the scale's comparison runs)
-  int episodes = 0;  // physical: episodes per preference (0: the scale's)
+  int runs = 0;               // physical: runs per algorithm and world (0: the scale's comparison runs)
+  int episodes = 0;           // physical: episodes per preference (0: the scale's)
+  std::string scenario;       // the scenario file (empty: none)
+  std::string scenario_json;  // its record, compact JSON (empty: none)
 };
+
+// The scenario keys an experiment takes: the rest (dynamics, physics, layouts, drift) its plan
+// fixes (docs/experiments.md, "Scenarios").
+const std::vector<std::string>& experiment_scenario_keys() {
+  static const std::vector<std::string> keys = {"world", "backend", "physics.ticks_per_action", "seed"};
+  return keys;
+}
+
+// Reads args.scenario into the arguments whose options `cmd` was not given.
+void use_experiment_scenario(const CLI::App& cmd, ExperimentArgs& a) {
+  if (a.scenario.empty()) return;
+  const Scenario s = read_scenario(a.scenario);
+  refuse_keys_except(s, experiment_scenario_keys(), "an experiment");
+  const auto given = [&](const char* option) { return cmd.get_option(option)->count() > 0; };
+  if (s.contents.contains("world") && !given("--world")) a.world = s.world.world;
+  if (s.contents.contains("backend") && !given("--backend")) a.backend = s.world.backend;
+  if (s.contents.contains("physics") && !given("--ticks-per-action"))
+    a.ticks_per_action = s.world.ticks_per_action;
+  if (s.seed && !given("--seed")) a.seed = *s.seed;
+  a.scenario_json = scenario_record(s).dump();
+}
 
 std::pair<int, int> parse_shard(const std::string& s) {
   if (s.empty()) return {1, 1};
@@ -267,13 +291,16 @@ int run_physical(const ExperimentArgs& a) {
   for (const auto& w : worlds) world_definition(w);
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   OutputFolder folder(a.out);
-  nlohmann::ordered_json results = {{"experiment", "physical"},
-                                    {"rpb_version", RPB_VERSION},
-                                    {"scale", scale->name},
-                                    {"config", a.config},
-                                    {"seed", a.seed},
-                                    {"algorithms", physical_algorithms()},
-                                    {"worlds", nlohmann::ordered_json::object()}};
+  nlohmann::ordered_json results = {
+      {"experiment", "physical"},
+      {"rpb_version", RPB_VERSION},
+      {"scale", scale->name},
+      {"config", a.config},
+      {"seed", a.seed},
+      {"algorithms", physical_algorithms()},
+      {"scenario", a.scenario_json.empty() ? nlohmann::ordered_json(nullptr)
+                                           : nlohmann::ordered_json::parse(a.scenario_json)},
+      {"worlds", nlohmann::ordered_json::object()}};
   std::string csv = "world,algorithm,run,seed,mean_loss,mean_greedy_loss\n";
   for (std::size_t wi = 0; wi < worlds.size(); ++wi) {
     for (const std::string& algo : physical_algorithms()) {
@@ -328,7 +355,8 @@ int run_experiment(const ExperimentArgs& a) {
   if (a.name == "physical") return run_physical(a);
   if (a.name != "physical" && (a.runs > 0 || a.episodes > 0))
     throw std::invalid_argument("--runs and --episodes-per-pref are for experiment physical only");
-  ExperimentPlan plan{.scale = a.scale, .seed = a.seed, .ticks_per_action = a.ticks_per_action};
+  ExperimentPlan plan{
+      .scale = a.scale, .seed = a.seed, .ticks_per_action = a.ticks_per_action, .scenario = a.scenario_json};
   const auto& names = experiment_names();
   if (a.name == "all")
     plan.experiments = programme();
@@ -525,6 +553,10 @@ std::function<int()> add_experiment_commands(CLI::App& app) {
   cmd->add_option("--episodes-per-pref", args->episodes,
                   "physical only: episodes per preference (default: the scale's)")
       ->check(count_in(1, kMaxEpisodesPerPreference));
+  cmd->add_option("--scenario", args->scenario,
+                  "A scenario file giving the world, backend, ticks per action and seed; options given here "
+                  "override it")
+      ->check(kPath);
   cmd->add_option("--out", args->out, "Output folder")->required()->check(kPath);
 
   auto merge_out = std::make_shared<std::string>();
@@ -533,7 +565,10 @@ std::function<int()> add_experiment_commands(CLI::App& app) {
   merge->add_option("--out", *merge_out, "The combined folder")->required()->check(kPath);
   merge->add_option("shards", *merge_sources, "Shard folders")->required()->check(kPath);
   return [cmd, args, merge, merge_out, merge_sources]() -> int {
-    if (cmd->parsed()) return run_experiment(*args);
+    if (cmd->parsed()) {
+      use_experiment_scenario(*cmd, *args);
+      return run_experiment(*args);
+    }
     if (merge->parsed()) return run_merge(*merge_out, *merge_sources);
     return -1;
   };

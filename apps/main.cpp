@@ -16,6 +16,7 @@
 #include "bench_command.h"
 #include "experiment_command.h"
 #include "golden_command.h"
+#include "modelgap_command.h"
 #include "pareto_command.h"
 #include "render_command.h"
 #include "rpb/worlds/input.h"
@@ -62,7 +63,8 @@ int run(int argc, char** argv) {
       rpb::app::add_worlds_command(app),      rpb::app::add_simulate_command(app),
       rpb::app::add_bench_command(app),       rpb::app::add_pareto_command(app),
       rpb::app::add_run_command(app),         rpb::app::add_render_command(app),
-      rpb::app::add_experiment_commands(app), rpb::app::add_golden_command(app)};
+      rpb::app::add_experiment_commands(app), rpb::app::add_golden_command(app),
+      rpb::app::add_modelgap_command(app)};
 
   if (const std::string problem = unknown_subcommand(app, argc, argv); !problem.empty())
     return fail(problem, 2);

@@ -11,6 +11,7 @@
 
 #include "cli_options.h"
 #include "output.h"
+#include "output_record.h"
 #include "rpb/learning/coverage_set.h"
 #include "rpb/learning/offline.h"
 #include "rpb/learning/preferences.h"
@@ -206,6 +207,10 @@ int execute(const RenderArgs& a) {
                                  .view = *view,
                                  .render = {.samples = a.samples, .shadows = !a.no_shadows}});
   if (frames) frames->commit();
+  nlohmann::ordered_json record = output_record("render", a.world, options, a.seed);
+  record["video"] = r.path;
+  record["frames"] = r.frames;
+  write_output_record(r.path, record);
   if (r.path != a.out)
     std::fprintf(stderr, "rpb render: no H.264 encoder opened; wrote Motion-JPEG to %s instead\n",
                  r.path.c_str());

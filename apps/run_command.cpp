@@ -28,6 +28,8 @@ std::string episodes_csv(const std::vector<RunResult>& runs, const RunConfig& co
   std::string csv = "run,pref_index,episode,steps,terminated,scalarized";
   for (const auto& o : spec.objectives) csv += ",w_" + o;
   for (const auto& o : spec.objectives) csv += "," + o;
+  // The value each drift drew for the episode (docs/worlds.md, "Physical drift"); none without drift.
+  for (const Drift& d : config.world.drift) csv += ",drift_" + drift_name(d);
   csv += "\n";
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const auto& episodes = runs[r].episodes;
@@ -38,6 +40,7 @@ std::string episodes_csv(const std::vector<RunResult>& runs, const RunConfig& co
       const Vector& w = config.preferences[static_cast<std::size_t>(ep.preference)];
       for (Eigen::Index k = 0; k < w.size(); ++k) csv += fmt::format(",{}", w[k]);
       for (Eigen::Index k = 0; k < ep.returns.size(); ++k) csv += fmt::format(",{}", ep.returns[k]);
+      for (const double v : ep.drift) csv += fmt::format(",{}", v);
       csv += "\n";
     }
   }

@@ -72,11 +72,13 @@ class Reader {
         fmt::format("{}:{}: {}", quote_path(path_), it == lines_.end() ? 1 : it->second, message));
   }
 
-  double number(const Json& j, const std::string& key, double low, double high) const {
+  // A number in `range`, the command line's (command_limits.h).
+  double number(const Json& j, const std::string& key, const RealRange& range) const {
     if (!j.is_number()) fail(key, fmt::format("'{}' must be a number", key));
     const double v = j.get<double>();
-    if (!std::isfinite(v) || v < low || v > high)
-      fail(key, fmt::format("'{}' must be a number in [{}, {}], got {}", key, low, high, v));
+    if (!std::isfinite(v) || v < range.low || v > range.high || (!range.closed_low && v == range.low))
+      fail(key, fmt::format("'{}' must be a number in {}{}, {}], got {}", key, range.closed_low ? "[" : "(",
+                            range.low, range.high, v));
     return v;
   }
   int count(const Json& j, const std::string& key, std::int64_t low, std::int64_t high) const {
@@ -120,9 +122,9 @@ struct Key {
 constexpr std::int64_t kMaxInterval = 1'000'000'000;
 
 std::vector<Key> physics_keys() {
-  auto real = [](double WorldArgs::*field, double low, double high) {
+  auto real = [](double WorldArgs::*field, RealRange range) {
     return [=](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
-      w.*field = r.number(j, key, low, high);
+      w.*field = r.number(j, key, range);
     };
   };
   return {
@@ -130,15 +132,15 @@ std::vector<Key> physics_keys() {
        [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
          w.ticks_per_action = r.count(j, key, 1, kMaxTicksPerAction);
        }},
-      {"action_seconds", "--action-seconds", real(&WorldArgs::action_seconds, 1e-6, kMaxActionSeconds)},
-      {"mass", "--mass", real(&WorldArgs::mass, 1e-9, kMaxPhysicalValue)},
-      {"thrust", "--thrust", real(&WorldArgs::thrust, 0, kMaxPhysicalValue)},
-      {"friction", "--friction", real(&WorldArgs::friction, 0, kMaxPhysicalValue)},
-      {"restitution", "--restitution", real(&WorldArgs::restitution, 0, 1)},
-      {"direction_noise", "--direction-noise", real(&WorldArgs::direction_noise, 0, kMaxDirectionNoise)},
-      {"magnitude_noise", "--magnitude-noise", real(&WorldArgs::magnitude_noise, 0, kMaxMagnitudeNoise)},
-      {"still_speed", "--still-speed", real(&WorldArgs::still_speed, 0, kMaxPhysicalValue)},
-      {"current", "--current", real(&WorldArgs::current, -kMaxPhysicalValue, kMaxPhysicalValue)},
+      {"action_seconds", "--action-seconds", real(&WorldArgs::action_seconds, kActionSecondsRange)},
+      {"mass", "--mass", real(&WorldArgs::mass, kMassRange)},
+      {"thrust", "--thrust", real(&WorldArgs::thrust, kNonNegativePhysicalRange)},
+      {"friction", "--friction", real(&WorldArgs::friction, kNonNegativePhysicalRange)},
+      {"restitution", "--restitution", real(&WorldArgs::restitution, kRestitutionRange)},
+      {"direction_noise", "--direction-noise", real(&WorldArgs::direction_noise, kDirectionNoiseRange)},
+      {"magnitude_noise", "--magnitude-noise", real(&WorldArgs::magnitude_noise, kMagnitudeNoiseRange)},
+      {"still_speed", "--still-speed", real(&WorldArgs::still_speed, kNonNegativePhysicalRange)},
+      {"current", "--current", real(&WorldArgs::current, kCurrentRange)},
       {"velocity_state", "--velocity-state",
        [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
          w.velocity_state = r.boolean(j, key) ? "on" : "off";
@@ -236,6 +238,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     throw not_json(at, what);
   }
   const Reader r(path, text);
+  s.lines = key_lines(text);
   if (!s.contents.is_object()) r.fail("", "a scenario is a JSON object");
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::vector<Key> top = {
@@ -298,7 +301,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
          }},
         {"fraction", "--relocate-fraction",
          [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
-           w.relocate_fraction = rd.number(j, key, 1e-9, 1);
+           w.relocate_fraction = rd.number(j, key, kRelocateFractionRange);
          }},
     };
     read_keys(r, n, "nonstationary.", keys, {}, s);
@@ -326,6 +329,24 @@ void apply_scenario(const Scenario& scenario, const CLI::App& cmd, WorldArgs& ar
   for (const std::string& option : scenario.options)
     if (!given(option)) copies().at(option)(args, scenario.world);
   if (seed && scenario.seed && !given("--seed")) *seed = *scenario.seed;
+}
+
+void refuse_keys_except(const Scenario& scenario, const std::vector<std::string>& allowed,
+                        const std::string& user) {
+  const auto check = [&](const std::string& key) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) return;
+    const auto line = scenario.lines.find(key);
+    throw InputError(fmt::format("{}:{}: '{}' does not apply to {} (it takes {})", quote_path(scenario.path),
+                                 line == scenario.lines.end() ? 1 : line->second, excerpt(key), user,
+                                 fmt::join(allowed, ", ")));
+  };
+  for (const auto& item : scenario.contents.items()) {
+    if (item.key() == "physics" && item.value().is_object()) {
+      for (const auto& inner : item.value().items()) check("physics." + inner.key());
+    } else {
+      check(item.key());
+    }
+  }
 }
 
 void use_scenario(const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed) {

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@ struct Scenario {
   WorldArgs world;                    ///< The defaults with the file's values.
   std::vector<std::string> options;   ///< The command-line options the file sets ("--thrust", ...).
   std::optional<std::uint64_t> seed;  ///< The file's seed, if it has one.
+  std::map<std::string, int> lines;   ///< The line of each key, by its dotted path ("physics.thrust").
 };
 
 /// The largest scenario file, bytes.
@@ -34,6 +36,11 @@ Scenario read_scenario(const std::string& path);
 
 /// Parses and validates scenario text; `path` names it in messages and anchors a relative map.
 Scenario parse_scenario(const std::string& text, const std::string& path);
+
+/// Refuses a scenario key outside `allowed` (dotted paths, "physics.ticks_per_action"): throws
+/// InputError "FILE:LINE: 'KEY' does not apply to `user` (...)" for the first such key.
+void refuse_keys_except(const Scenario& scenario, const std::vector<std::string>& allowed,
+                        const std::string& user);
 
 /// Copies into `args` (and `seed`) every value of `scenario` whose option `cmd` was not given.
 void apply_scenario(const Scenario& scenario, const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed);

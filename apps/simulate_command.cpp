@@ -9,6 +9,7 @@
 
 #include "cli_options.h"
 #include "output.h"
+#include "output_record.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
 #include "scenario.h"
@@ -49,9 +50,15 @@ std::string simulate_csv(World& world, std::int64_t episodes, std::uint64_t seed
 }
 
 int execute(const SimulateArgs& a) {
-  const auto world = make_world(world_options(a.world));
+  const WorldOptions options = world_options(a.world);
+  const auto world = make_world(options);
   const std::string csv = simulate_csv(*world, a.episodes, a.seed);
   write_output(a.out, csv);
+  if (!a.out.empty()) {  // the CSV on stdout has no file to sit beside
+    nlohmann::ordered_json record = output_record("simulate", a.world, options, a.seed);
+    record["episodes"] = a.episodes;
+    write_output_record(a.out, record);
+  }
   return 0;
 }
 
@@ -66,7 +73,9 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       ->check(count_in(0, kMaxSimulateEpisodes))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the run")->check(kCount)->capture_default_str();
-  cmd->add_option("--out", args->out, "CSV file to write (default: stdout)")->check(kPath);
+  cmd->add_option("--out", args->out,
+                  "CSV file to write (default: stdout); its record goes beside it, OUT.json")
+      ->check(kPath);
   return [cmd, args]() -> int {
     if (!cmd->parsed()) return -1;
     use_scenario(*cmd, args->world, &args->seed);

@@ -59,12 +59,12 @@ namespace {
 constexpr const char* kDriftNames[] = {"friction",      "thrust",        "mass",           "current",
                                        "thruster-east", "thruster-west", "thruster-north", "thruster-south"};
 
+}  // namespace
+
 std::string drift_name(const Drift& d) {
   if (d.parameter == DriftParameter::kThruster) return kDriftNames[4 + d.thruster];
   return kDriftNames[static_cast<int>(d.parameter)];
 }
-
-}  // namespace
 
 Drift parse_drift(const std::string& text) {
   const auto bad = [&] {

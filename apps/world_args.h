@@ -48,6 +48,9 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback = State
 /// thruster-east, thruster-west, thruster-north, thruster-south; throws std::invalid_argument.
 Drift parse_drift(const std::string& text);
 
+/// A drift's parameter as --drift names it ("friction", "thruster-east", ...).
+std::string drift_name(const Drift& drift);
+
 /// The physical settings a world ran with, as outputs record them: the dynamics, and the force
 /// dynamics' parameters (with units in their names) where it is the force dynamics.
 nlohmann::ordered_json physics_json(const PhysicsSettings& physics, const std::vector<Drift>& drift = {});

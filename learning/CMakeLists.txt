@@ -10,6 +10,7 @@ add_library(rpb_learning
   src/ols.cpp
   src/parallel.cpp
   src/pareto.cpp
+  src/model_gap.cpp
   src/planning.cpp
   src/preferences.cpp
   src/protocol.cpp

@@ -7,6 +7,7 @@ add_executable(rpb_tests
   learning/ols_test.cpp
   learning/parallel_test.cpp
   learning/pareto_test.cpp
+  learning/model_gap_test.cpp
   learning/planning_test.cpp
   learning/rfpb_test.cpp
   learning/tlo_test.cpp

@@ -277,6 +277,7 @@ namespace {
 Json plan_json(const ExperimentPlan& p) {
   Json j = {{"experiments", p.experiments}, {"worlds", p.worlds}};
   j.update(plan_fields::settings(p));
+  if (!p.scenario.empty()) j["scenario"] = Json::parse(p.scenario);
   return j;
 }
 
@@ -298,6 +299,12 @@ ExperimentPlan decode_plan(std::string_view text, std::string_view source) {
     const jf::Json j = jf::parse(text);
     ExperimentPlan p{.experiments = names_field(j, "experiments"), .worlds = names_field(j, "worlds")};
     plan_fields::read_settings(j, p);
+    if (j.contains("scenario")) {
+      const jf::Json& sc = j.at("scenario");
+      if (!sc.is_object() || !sc.contains("path") || !sc.at("path").is_string() || !sc.contains("contents"))
+        throw jf::FieldError("'scenario' must be an object with a path and contents");
+      p.scenario = Json::parse(text).at("scenario").dump();  // in the file's key order, as written
+    }
     for (const std::string& e : p.experiments)
       if (std::find(experiment_names().begin(), experiment_names().end(), e) == experiment_names().end())
         throw jf::FieldError(fmt::format("unknown experiment '{}'", excerpt(e)));
@@ -319,8 +326,11 @@ ExperimentPlan plan_settings(const ExperimentPlan& plan) {
 std::string plan_difference(const ExperimentPlan& recorded, const ExperimentPlan& wanted) {
   const Json theirs = plan_json(recorded), ours = plan_json(wanted);
   for (const auto& [key, value] : ours.items())
-    if (theirs.at(key) != value)
-      return fmt::format("{} {}, not {}", key, field_text(theirs.at(key)), field_text(value));
+    if (!theirs.contains(key) || theirs.at(key) != value)
+      return fmt::format("{} {}, not {}", key, theirs.contains(key) ? field_text(theirs.at(key)) : "none",
+                         field_text(value));
+  for (const auto& [key, value] : theirs.items())
+    if (!ours.contains(key)) return fmt::format("{} {}, not none", key, field_text(value));
   return {};
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -26,7 +27,10 @@ std::string planning_problem(const Layout& layout) {
   return {};
 }
 
-Plan plan(const Layout& layout, const Vector& w, double gamma) {
+namespace {
+
+// Backward induction; writes the greedy action of every planning state into `policy` when given.
+Plan induct(const Layout& layout, const Vector& w, double gamma, PlannedPolicy* policy) {
   if (!(gamma >= 0 && gamma <= 1)) throw std::invalid_argument("gamma must be in [0, 1]");
   if (const std::string problem = planning_problem(layout); !problem.empty())
     throw std::invalid_argument(problem);
@@ -40,11 +44,18 @@ Plan plan(const Layout& layout, const Vector& w, double gamma) {
   std::vector<double> next_s(size, 0.0), now_s(size, 0.0);
   std::vector<double> next_v(size * m, 0.0), now_v(size * m, 0.0);
   std::vector<PlannedOutcome> outcomes;
+  if (policy != nullptr) {
+    policy->horizon = model->horizon();
+    policy->cells = layout.cell_count();
+    policy->states = extras;
+    policy->actions.assign(static_cast<std::size_t>(model->horizon()) * size, 0);
+  }
   for (int t = model->horizon() - 1; t >= 0; --t) {
     for (int cell = 0; cell < layout.cell_count(); ++cell) {
       if (layout.is_solid(cell)) continue;
       for (int x = 0; x < extras; ++x) {
         double best = -1e300;
+        int best_a = 0;
         Vector best_v = Vector::Zero(objectives);
         for (int a = 0; a < kActionCount; ++a) {
           outcomes.clear();
@@ -67,10 +78,12 @@ Plan plan(const Layout& layout, const Vector& w, double gamma) {
           const double tol = kPlanTieTolerance * (1.0 + std::abs(q));
           if (q > best + tol ||
               (q >= best - tol && qv.sum() > best_v.sum() + kPlanTieTolerance * (1.0 + std::abs(qv.sum()))))
-            best = q, best_v = qv;
+            best = q, best_v = qv, best_a = a;
         }
         const std::size_t k =
             static_cast<std::size_t>(cell) * static_cast<std::size_t>(extras) + static_cast<std::size_t>(x);
+        if (policy != nullptr)
+          policy->actions[static_cast<std::size_t>(t) * size + k] = static_cast<std::uint8_t>(best_a);
         now_s[k] = best;
         for (std::size_t j = 0; j < m; ++j) now_v[k * m + j] = best_v[static_cast<Eigen::Index>(j)];
       }
@@ -83,6 +96,25 @@ Plan plan(const Layout& layout, const Vector& w, double gamma) {
   Plan result{.scalarized = next_s[k], .value = Vector(objectives)};
   for (std::size_t j = 0; j < m; ++j) result.value[static_cast<Eigen::Index>(j)] = next_v[k * m + j];
   return result;
+}
+
+}  // namespace
+
+Plan plan(const Layout& layout, const Vector& w, double gamma) { return induct(layout, w, gamma, nullptr); }
+
+PlannedPolicy plan_policy(const Layout& layout, const Vector& w, double gamma) {
+  PlannedPolicy policy;
+  policy.plan = induct(layout, w, gamma, &policy);
+  return policy;
+}
+
+int PlannedPolicy::action(int t, int cell, int state) const {
+  assert(cell >= 0 && cell < cells && state >= 0 && state < states && t >= 0 && "outside the plan");
+  const int step = t < horizon ? t : horizon - 1;
+  return actions[(static_cast<std::size_t>(step) * static_cast<std::size_t>(cells) +
+                  static_cast<std::size_t>(cell)) *
+                     static_cast<std::size_t>(states) +
+                 static_cast<std::size_t>(state)];
 }
 
 }  // namespace rpb

@@ -225,6 +225,8 @@ RunResult run_with_progress(const RunConfig& c, std::uint64_t seed, std::atomic<
                                  .terminated = ep.terminated,
                                  .scalarized = ep.scalarized,
                                  .returns = ep.returns});
+      for (const Drift& d : c.world.drift)
+        result.episodes.back().drift.push_back(drift_value(world->physics(), d));
     }
     if (c.eval_episodes > 0) {
       result.greedy_end.push_back(greedy_value(*world, c, *learner, w, derive_seed(eval_seed, 2 * p + 1)));

@@ -150,6 +150,7 @@ expect_error "unknown execution mode" "unknown execution mode 'online'" run --wo
 "$rpb" render --world dst --policy "$tmp/j1/policies/run-000.rpbcs" --pref 0.2,0.8 --width 320 --height 240 --out "$tmp/v.mp4" --frames "$tmp/frames" >/dev/null 2>&1 && pass || fail "render a saved policy"
 [ -s "$tmp/v.mp4" ] && [ -s "$tmp/frames/frame-000000.png" ] && pass || fail "render wrote no video or frames"
 "$rpb" render --world rg --width 160 --height 120 --episodes 1 --out "$tmp/r.avi" >/dev/null 2>&1 && [ -s "$tmp/r.avi" ] && pass || fail "render a random policy to avi"
+python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['command'] == 'render' and r['world'] == 'rg' and r['video'].endswith('r.avi') and r['scenario'] is None and 'physics' in r, r" "$tmp/r.avi.json" && pass || fail "render's record beside the video"
 expect_error "policy for another world" "the policy file is for world 'dst', not 'rg'" render --world rg --policy "$tmp/j1/policies/run-000.rpbcs" --out "$tmp/x.mp4"
 printf 'garbage' >"$tmp/bad.rpbcs"
 expect_error "corrupt policy file" "bad.rpbcs: not a coverage-set file" render --world dst --policy "$tmp/bad.rpbcs" --out "$tmp/x.mp4"
@@ -169,6 +170,21 @@ expect_error "unknown experiment" "unknown experiment 'bogus'" experiment bogus 
 expect_error "bad shard" "--shard '3/2' must be K/N" experiment all --shard 3/2 --out "$tmp/e14"
 expect_error "another design in the folder" "holds another experiment" experiment all --world rg --backend grid --scale quick --out "$tmp/ex"
 expect_error "merge of a non-experiment" "is not an experiment folder" merge --out "$tmp/e15" "$tmp/frames"
+# experiment --scenario: the file gives the world, backend and seed, an option overrides it,
+# plan.json records it (path and contents); a key the plan fixes is refused, naming it and its line.
+printf '{\n  "world": "rg",\n  "backend": "grid",\n  "seed": 4\n}\n' >"$tmp/exs.json"
+"$rpb" experiment stationary --scenario "$tmp/exs.json" --world dst --scale quick --out "$tmp/exs" >/dev/null 2>&1 || fail "experiment --scenario"
+python3 - "$tmp/exs/plan.json" "$tmp/exs.json" <<'PY' && pass || fail "plan.json records the scenario and its values"
+import json, sys
+p = json.load(open(sys.argv[1]))
+assert p["worlds"] == ["dst"] and p["backend"] == "grid" and p["seed"] == 4, p
+assert p["scenario"]["path"] == sys.argv[2] and p["scenario"]["contents"] == {"world": "rg", "backend": "grid", "seed": 4}, p["scenario"]
+PY
+expect_error "experiment resumed without its scenario" "holds another experiment \(scenario " experiment stationary --world dst --backend grid --seed 4 --scale quick --out "$tmp/exs"
+printf '{\n  "world": "dst",\n  "dynamics": "force"\n}\n' >"$tmp/exbad.json"
+expect_error "experiment scenario key the plan fixes" "exbad.json:3: 'dynamics' does not apply to an experiment \(it takes world, backend, physics.ticks_per_action, seed\)" experiment stationary --scenario "$tmp/exbad.json" --out "$tmp/e16"
+printf '{\n  "physics": {\n    "ticks_per_action": 4,\n    "thrust": 3\n  }\n}\n' >"$tmp/exbad2.json"
+expect_error "experiment scenario physics key" "exbad2.json:4: 'physics.thrust' does not apply to an experiment" experiment stationary --scenario "$tmp/exbad2.json" --out "$tmp/e17"
 
 # An interrupted run leaves no file that looks whole.
 "$rpb" run --world sar --runs 50 --jobs 1 --out "$tmp/killed" >/dev/null 2>&1 &
@@ -223,6 +239,17 @@ assert c["scenario"]["contents"]["physics"]["thrust"] == 12, c["scenario"]
 assert j["seeds"]["base"] == 5, j["seeds"]
 PY
 "$rpb" simulate --scenario "$tmp/s.json" --episodes 3 >"$tmp/sim1" && "$rpb" simulate --scenario "$tmp/s.json" --episodes 3 >"$tmp/sim2" && cmp -s "$tmp/sim1" "$tmp/sim2" && pass || fail "simulate --scenario replays"
+# Every output file records the scenario it ran: simulate's CSV and render's video have OUT.json
+# beside them (command, scenario path and contents, physics); the CSV itself is unchanged.
+"$rpb" simulate --scenario "$tmp/s.json" --episodes 3 --friction 2.5 --out "$tmp/sim3.csv" >/dev/null && cmp -s "$tmp/sim3.csv" <("$rpb" simulate --scenario "$tmp/s.json" --episodes 3 --friction 2.5) && pass || fail "simulate --out writes the CSV it prints"
+python3 - "$tmp/sim3.csv.json" "$tmp/s.json" <<'PY' && pass || fail "simulate's record"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["format"] == "rpb-output" and r["command"] == "simulate" and r["episodes"] == 3 and r["seed"] == 5, r
+assert r["scenario"]["path"] == sys.argv[2] and r["scenario"]["contents"]["physics"]["thrust"] == 12, r["scenario"]
+assert r["physics"]["dynamics"] == "force" and r["physics"]["thrust_n"] == 12 and r["physics"]["friction_per_s"] == 2.5, r["physics"]
+PY
+"$rpb" simulate --world dst --episodes 1 --out "$tmp/sim4.csv" >/dev/null && python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['scenario'] is None and r['physics']['dynamics'] == 'servo', r" "$tmp/sim4.csv.json" && pass || fail "simulate's record without a scenario"
 printf '{\n  "world": "dst",\n  "physics": {\n    "thrust": -1\n  }\n}\n' >"$tmp/bad1.json"
 expect_error "scenario value out of range" "bad1.json:4: 'physics.thrust' must be a number in \[0, " simulate --scenario "$tmp/bad1.json"
 printf '{\n  "world": "dst",\n  "gravity": 9.8\n}\n' >"$tmp/bad2.json"
@@ -233,6 +260,15 @@ printf '{\n  "world": "mars"\n}\n' >"$tmp/bad4.json"
 printf '{\n  "world": "dst",\n  "physics": {"mass": 1e3084}\n}\n' >"$tmp/bad5.json"
 expect_error "scenario number beyond double" "bad5.json:3: not valid JSON: number overflow parsing '1e3084'" simulate --scenario "$tmp/bad5.json"
 expect_error "scenario unknown world" "bad4.json:2: 'world' is 'mars'" simulate --scenario "$tmp/bad4.json"
+# The command line and the scenario take the same ranges (apps/command_limits.h): an action of
+# 1e-7 s and a relocated fraction of 1e-10 are accepted by both, an action of 0 s refused by both
+# with the same open interval.
+"$rpb" simulate --world dst --backend grid --action-seconds 1e-7 --nonstationary --relocate-fraction 1e-10 --episodes 1 >/dev/null && pass || fail "tiny action and fraction on the command line"
+printf '{\n  "world": "dst",\n  "backend": "grid",\n  "physics": {"action_seconds": 1e-7},\n  "nonstationary": {"fraction": 1e-10}\n}\n' >"$tmp/tiny.json"
+"$rpb" simulate --scenario "$tmp/tiny.json" --episodes 1 >/dev/null && pass || fail "tiny action and fraction in a scenario"
+expect_error "zero action on the command line" "--action-seconds: must be a number in \(0, 60\]" simulate --world dst --action-seconds 0
+printf '{\n  "world": "dst",\n  "physics": {"action_seconds": 0}\n}\n' >"$tmp/zero.json"
+expect_error "zero action in a scenario" "zero.json:3: 'physics.action_seconds' must be a number in \(0, 60\], got 0" simulate --scenario "$tmp/zero.json"
 
 # Golden runs: a replay of the same scenario is identical (exit 0); a changed behaviour is found
 # at its first episode and step (exit 1).

@@ -245,5 +245,43 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+TEST(Protocol, EachEpisodeRecordsTheValueItsDriftDrew) {
+  // Friction drifts in [2, 6] every 7 episodes, the east thruster in [0.5, 1] every 10: before
+  // episode 7 (and 10) of the run nothing has been drawn, so the episodes hold the defaults
+  // (4 /s, factor 1); a value changes only where its schedule draws, and stays within its range.
+  RunConfig config = short_config("dst", Backend::kBullet);
+  config.world.physics.dynamics = Dynamics::kForce;
+  config.world.drift = {
+      {.parameter = DriftParameter::kFriction, .low = 2, .high = 6, .every_episodes = 7},
+      {.parameter = DriftParameter::kThruster, .low = 0.5, .high = 1, .every_episodes = 10}};
+  config.episodes_per_preference = 15;
+  config.eval_episodes = 0;
+  config.quality = false;
+  const RunResult r = run_once(config, 5);
+  ASSERT_EQ(r.episodes.size(), 45u);
+  const double low[2] = {2, 0.5}, high[2] = {6, 1}, initial[2] = {4, 1};
+  const std::size_t every[2] = {7, 10};
+  for (std::size_t e = 0; e < r.episodes.size(); ++e) {
+    ASSERT_EQ(r.episodes[e].drift.size(), 2u);
+    for (std::size_t d = 0; d < 2; ++d) {
+      const double v = r.episodes[e].drift[d];
+      if (e < every[d]) {
+        EXPECT_EQ(v, initial[d]) << "episode " << e;
+        continue;
+      }
+      EXPECT_GE(v, low[d]);
+      EXPECT_LE(v, high[d]);
+      if (e % every[d] != 0)
+        EXPECT_EQ(v, r.episodes[e - 1].drift[d]) << "episode " << e;
+      else
+        EXPECT_NE(v, r.episodes[e - 1].drift[d])
+            << "episode " << e;  // a fresh draw (equal with probability 0)
+    }
+  }
+  // Without drift nothing is recorded.
+  config.world.drift.clear();
+  EXPECT_TRUE(run_once(config, 5).episodes.front().drift.empty());
+}
+
 }  // namespace
 }  // namespace rpb

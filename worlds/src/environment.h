@@ -80,6 +80,12 @@ class Environment final : public World {
 
   void teleport(int cell) override { motion_.place(cell, step_); }
 
+  const PhysicsSettings& physics() const override { return physics_; }
+
+  PlanPosition plan_position() const override {
+    return {.cell = cell_at(layout_, motion_.agent_position()), .state = Rules::plan_index(model_, state_)};
+  }
+
   Snapshot snapshot() const override {
     return scene(static_cast<double>(step_), motion_.agent_position(), state_);
   }

@@ -45,6 +45,22 @@ std::optional<Dynamics> parse_dynamics(std::string_view name) {
 
 std::string_view dynamics_name(Dynamics dynamics) { return dynamics == Dynamics::kForce ? "force" : "servo"; }
 
+double drift_value(const PhysicsSettings& physics, const Drift& drift) {
+  switch (drift.parameter) {
+    case DriftParameter::kFriction:
+      return physics.force.friction;
+    case DriftParameter::kThrust:
+      return physics.force.thrust;
+    case DriftParameter::kMass:
+      return physics.agent_mass;
+    case DriftParameter::kCurrent:
+      return physics.force.current_per_depth;
+    case DriftParameter::kThruster:
+      return physics.force.thruster[static_cast<std::size_t>(drift.thruster)];
+  }
+  return 0.0;
+}
+
 std::optional<StateEncoding> parse_state_encoding(std::string_view name) {
   if (name == "markov") return StateEncoding::kMarkov;
   if (name == "paper") return StateEncoding::kPaper;

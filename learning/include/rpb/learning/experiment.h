@@ -63,6 +63,9 @@ struct ExperimentPlan {
   Preset preset = Preset::kPaper;
   std::uint64_t seed = 0;
   int ticks_per_action = PhysicsSettings{}.ticks_per_action;
+  /// The scenario the plan was read from, as compact JSON {"path": ..., "contents": ...}; empty:
+  /// none. plan.json records it; unit records do not (it sets nothing beyond the fields above).
+  std::string scenario;
   bool operator==(const ExperimentPlan&) const = default;
 };
 

@@ -15,7 +15,9 @@
 // beyond kPlanningBudget is refused (a 64 x 64 sar map with 8 victims would take hours).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "rpb/worlds/layout.h"
 #include "rpb/worlds/world.h"
@@ -41,5 +43,22 @@ struct Plan {
 /// Plans optimally for preference `w` on `layout` with discount `gamma` in [0, 1].
 /// Throws std::invalid_argument for a layout rpb cannot plan over (planning_problem).
 Plan plan(const Layout& layout, const Vector& w, double gamma);
+
+/// A plan with the greedy policy that attains it: the action for every planning state (t, cell,
+/// s) of the layout's planning model (rpb/worlds/planning_model.h), so that it can be played in
+/// a World (World::plan_position gives the cell and s; t is the actions taken).
+struct PlannedPolicy {
+  Plan plan;                          ///< What `plan` returns for the same arguments.
+  int horizon = 0;                    ///< The planning horizon (the world's step limit).
+  int cells = 0;                      ///< The layout's cell count.
+  int states = 0;                     ///< The planning model's state indices.
+  std::vector<std::uint8_t> actions;  ///< Index (t * cells + cell) * states + s.
+  /// The planned action after `t` actions in `cell` with planning state `state`; t at or beyond
+  /// the horizon, where nothing more is planned, gives the action of the last step.
+  int action(int t, int cell, int state) const;
+};
+
+/// `plan` with its greedy policy. Throws as `plan` does.
+PlannedPolicy plan_policy(const Layout& layout, const Vector& w, double gamma);
 
 }  // namespace rpb

@@ -85,6 +85,9 @@ struct EpisodeRecord {
   bool terminated = false;
   double scalarized = 0;  ///< w . returns under the current preference.
   Vector returns;         ///< Undiscounted return per objective.
+  /// Per drift of the run's world (WorldOptions::drift, in order), the value its parameter had
+  /// during the episode (drift_value); empty without drift.
+  std::vector<double> drift;
 };
 
 /// What one run produced.

@@ -101,9 +101,17 @@ struct Snapshot {
   std::vector<Body> bodies;
 };
 
+/// A planning model's view of an episode's moment: the agent's cell and the planning state index.
+struct PlanPosition {
+  int cell = 0;   ///< The cell of the agent's pose (cell_at).
+  int state = 0;  ///< The planning state index of the rules' episode state.
+};
+
 /// Called during an action with the fraction of the action elapsed, in (0, 1], and the agent's
 /// centre then (metres): once per physics tick on the Bullet backend, once at the end on the grid.
 using TickObserver = std::function<void(double fraction, Point agent)>;
+
+struct PhysicsSettings;
 
 /// The interface of every world.
 class World {
@@ -129,6 +137,13 @@ class World {
   virtual std::uint32_t episode_events() const = 0;
   /// Moves the agent to `cell` at rest, keeping the episode's other state (for tests and tools).
   virtual void teleport(int cell) = 0;
+  /// Where the exact planner (rpb/worlds/planning_model.h) would place the episode now: the cell
+  /// of the agent's pose and the planning state index of the rules' episode state. For playing a
+  /// planned policy in any dynamics (the model gap, docs/worlds.md).
+  virtual PlanPosition plan_position() const = 0;
+  /// The physical parameters in force in the current episode: the world's own, as drift
+  /// (WorldOptions::drift) last drew them.
+  virtual const PhysicsSettings& physics() const = 0;
 };
 
 /// Which motion model a world uses.
@@ -218,6 +233,9 @@ struct Drift {
   int thruster = 0;        ///< kThruster: the action whose thruster drifts (0 east .. 3 south).
   bool operator==(const Drift&) const = default;
 };
+
+/// The value of `drift`'s parameter in `physics`, in the parameter's unit.
+double drift_value(const PhysicsSettings& physics, const Drift& drift);
 
 /// How to build a world.
 struct WorldOptions {
