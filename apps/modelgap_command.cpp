@@ -115,6 +115,7 @@ int execute(const ModelGapArgs& a) {
     for (const Vector& w : default_schedule(name))
       if (std::find(prefs.begin(), prefs.end(), w) == prefs.end()) prefs.push_back(w);
     std::vector<PlannedPolicy> plans;
+    plans.reserve(prefs.size());
     for (const Vector& w : prefs) plans.push_back(plan_policy(layout, w, gamma));
     for (const Setting* setting : settings) {
       WorldOptions options = base;

@@ -320,6 +320,7 @@ ExperimentPlan plan_settings(const ExperimentPlan& plan) {
   ExperimentPlan settings = plan;
   settings.experiments.clear();
   settings.worlds.clear();
+  settings.scenario.clear();  // plan.json records it, unit records do not
   return settings;
 }
 

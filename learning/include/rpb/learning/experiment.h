@@ -90,8 +90,8 @@ ExperimentPlan decode_plan(std::string_view text, std::string_view source);
 /// Reads a plan file (bounded). Throws ExperimentFileError.
 ExperimentPlan read_plan(const std::string& path);
 
-/// The settings of a plan that shape each of its units: the plan without its experiments and
-/// worlds. Every unit record holds them (UnitRecord::plan), so that a unit is never taken for one
+/// The settings of a plan that shape each of its units: the plan without its experiments,
+/// worlds and scenario. Every unit record holds them (UnitRecord::plan), so that a unit is never taken for one
 /// of another plan.
 ExperimentPlan plan_settings(const ExperimentPlan& plan);
 
