@@ -91,8 +91,8 @@ ExperimentPlan decode_plan(std::string_view text, std::string_view source);
 ExperimentPlan read_plan(const std::string& path);
 
 /// The settings of a plan that shape each of its units: the plan without its experiments,
-/// worlds and scenario. Every unit record holds them (UnitRecord::plan), so that a unit is never taken for one
-/// of another plan.
+/// worlds and scenario. Every unit record holds them (UnitRecord::plan), so that a unit is never taken for
+/// one of another plan.
 ExperimentPlan plan_settings(const ExperimentPlan& plan);
 
 /// The first field of plan.json in which `recorded` differs from `wanted`, as "seed 7, not 3"
