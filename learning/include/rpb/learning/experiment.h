@@ -63,6 +63,9 @@ struct ExperimentPlan {
   Preset preset = Preset::kPaper;
   std::uint64_t seed = 0;
   int ticks_per_action = PhysicsSettings{}.ticks_per_action;
+  /// The scenario the plan was read from, as compact JSON {"path": ..., "contents": ...}; empty:
+  /// none. plan.json records it; unit records do not (it sets nothing beyond the fields above).
+  std::string scenario;
   bool operator==(const ExperimentPlan&) const = default;
 };
 
@@ -87,9 +90,9 @@ ExperimentPlan decode_plan(std::string_view text, std::string_view source);
 /// Reads a plan file (bounded). Throws ExperimentFileError.
 ExperimentPlan read_plan(const std::string& path);
 
-/// The settings of a plan that shape each of its units: the plan without its experiments and
-/// worlds. Every unit record holds them (UnitRecord::plan), so that a unit is never taken for one
-/// of another plan.
+/// The settings of a plan that shape each of its units: the plan without its experiments,
+/// worlds and scenario. Every unit record holds them (UnitRecord::plan), so that a unit is never taken for
+/// one of another plan.
 ExperimentPlan plan_settings(const ExperimentPlan& plan);
 
 /// The first field of plan.json in which `recorded` differs from `wanted`, as "seed 7, not 3"
