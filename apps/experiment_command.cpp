@@ -21,6 +21,7 @@
 #include "rpb/learning/experiment_records.h"
 #include "rpb/learning/parallel.h"
 #include "rpb/worlds/input.h"
+#include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"
 #include "run_config.h"
 
@@ -198,6 +199,46 @@ std::vector<Unit> pending_units(const std::vector<Cell>& cells, const FinishedUn
   return todo;
 }
 
+// The files a unit leaves beside its record when it is the first run of its cell
+// (docs/experiments.md, "Saved coverage sets"): the learned coverage set and the run's first layout.
+constexpr int kSavedRuns = 1;
+bool is_saved_policy_file(const std::string& name) {
+  return name.starts_with("policy-") && (name.ends_with(".rpbcs") || name.ends_with(".map"));
+}
+
+// Writes the coverage set run `run` of `cell` learned, and the layout of its first episode (where
+// a comparison draws a random layout per run, the one its set was learned in), beside the unit's
+// record: `policy-NNN.rpbcs` and `policy-NNN.map`. Written before the record, so that a finished
+// unit has its files.
+void write_saved_policy(const fs::path& dir, const Cell& cell, int run, const RunConfig& config,
+                        std::uint64_t seed, const RunResult& result) {
+  if (run >= kSavedRuns) return;
+  const fs::path base = (dir / unit_path(cell, run)).parent_path() / fmt::format("policy-{:03}", run);
+  fs::create_directories(base.parent_path());
+  auto world = make_world(config.world);
+  world->reset(derive_seed(seed, kWorldStream));  // the run's first reset (protocol.cpp)
+  write_file_atomically(base.string() + ".map", format_map(world->layout()));
+  write_file_atomically(base.string() + ".rpbcs", encode_coverage_set(result.coverage));
+}
+
+// The saved coverage sets and layouts under `dir` (is_saved_policy_file, outside hidden
+// folders), by their path relative to it.
+std::map<std::string, std::string> saved_policies(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  const fs::path base(dir);
+  for (auto it = fs::recursive_directory_iterator(base); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (name.starts_with('.')) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!is_saved_policy_file(name) || !it->is_regular_file()) continue;
+    files.emplace(it->path().lexically_relative(base).generic_string(),
+                  read_input_file(it->path().string(), kMaxCoverageFileBytes, "saved coverage set"));
+  }
+  return files;
+}
+
 // Runs the units of `cells` (one phase) that `pending_units` lists.
 void run_units(const ExperimentPlan& plan, const std::vector<Cell>& cells, const fs::path& dir, int jobs,
                int shard_k, int shard_n) {
@@ -213,6 +254,7 @@ void run_units(const ExperimentPlan& plan, const std::vector<Cell>& cells, const
     const RunResult r = run_once(config, seed);
     const fs::path path = dir / unit_path(cell, unit.run);
     fs::create_directories(path.parent_path());
+    write_saved_policy(dir, cell, unit.run, config, seed, r);
     write_file_atomically(path.string(), encode_unit(unit_record(plan, cell, unit.run, config, r)));
     const int d = done.fetch_add(1) + 1;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -454,6 +496,15 @@ int run_merge(const std::string& out, const std::vector<std::string>& sources) {
   }
   std::map<std::string, FoundUnit> units;
   for (const std::string& s : sources) add_units(units, read_units(s, *plan));
+  // The saved coverage sets travel with their units; two shards must agree on one.
+  std::map<std::string, std::pair<std::string, std::string>> policies;  // relative -> (folder, bytes)
+  for (const std::string& s : sources)
+    for (auto& [relative, bytes] : saved_policies(s)) {
+      const auto [it, added] = policies.try_emplace(relative, s, std::move(bytes));
+      if (!added && it->second.second != bytes)
+        throw std::runtime_error(fmt::format("'{}' differs between '{}' and '{}'", quote_path(relative),
+                                             quote_path(it->second.first), quote_path(s)));
+    }
   // The merged folder is built whole beside its place, holding what an existing one holds, and
   // swapped in once complete: a failure or a kill leaves the folder as it was.
   OutputFolder folder(out);
@@ -477,6 +528,12 @@ int run_merge(const std::string& out, const std::vector<std::string>& sources) {
     if (fs::exists(target)) continue;  // the existing folder's
     fs::create_directories(target.parent_path());
     write_file_atomically(target.string(), unit.text);
+  }
+  for (const auto& [relative, source] : policies) {
+    const fs::path target = dir / relative;
+    if (fs::exists(target)) continue;  // the existing folder's
+    fs::create_directories(target.parent_path());
+    write_file_atomically(target.string(), source.second);
   }
   if (aggregates) write_aggregates(dir, *aggregates);
   folder.commit();
