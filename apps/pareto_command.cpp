@@ -9,6 +9,8 @@
 
 #include "cli_options.h"
 #include "output.h"
+#include "rpb/learning/coverage_set.h"
+#include "rpb/learning/offline.h"
 #include "rpb/learning/pareto.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"
@@ -23,7 +25,48 @@ struct ParetoArgs {
   double gamma = 1.0;
   std::string front = "ccs";  // or "pareto"
   std::string out;            // empty: stdout
+  std::string policy;         // a coverage set: its policies' value vectors instead of the front
+  int episodes = 10;          // evaluation episodes per policy of --policy
+  std::uint64_t seed = 0;     // the evaluation's seed
 };
+
+// The value vector of each policy of the coverage set `path` in the layout: the one the set
+// stores (OLS, TLO), else the mean return of `episodes` greedy episodes on the grid model
+// (docs/rendering.md, "Reports"). One row per policy: the value, its preference, where it came from.
+std::string policy_csv(const ParetoArgs& a) {
+  const CoverageSet set = read_coverage_set(a.policy);
+  const auto world = make_world({.name = a.world,
+                                 .backend = Backend::kGrid,
+                                 .layout = a.map.empty() ? std::nullopt : std::optional(read_map_file(a.map)),
+                                 .fixed_start = true,
+                                 .state = set.state});
+  const WorldSpec& spec = world->spec();
+  if (set.world != spec.name)
+    throw std::invalid_argument(
+        fmt::format("the policy file is for world '{}', not '{}'", excerpt(set.world), spec.name));
+  std::string csv = fmt::format("{},", fmt::join(spec.objectives, ","));
+  for (const auto& o : spec.objectives) csv += fmt::format("w_{},", o);
+  csv += "value\n";
+  const auto m = static_cast<Eigen::Index>(spec.objectives.size());
+  for (const SteppingStone& stone : set.policies) {
+    if (stone.table.states != spec.state_count || stone.table.actions != spec.action_count)
+      throw std::invalid_argument(fmt::format(
+          "the policy has {} states and {} actions; this layout of '{}' has {} and {}", stone.table.states,
+          stone.table.actions, spec.name, spec.state_count, spec.action_count));
+    const bool stored = stone.value.size() == m;
+    Vector v = stone.value;
+    if (!stored) {
+      world->reset(a.seed);
+      Rng rng(derive_seed(a.seed, 1));
+      v = evaluate_policy(
+          *world, [&](int s, Rng& r) { return stone_action(stone, s, r); }, a.gamma, a.episodes, rng);
+    }
+    csv += fmt::format("{},{},{}\n", fmt::join(v.data(), v.data() + v.size(), ","),
+                       fmt::join(stone.w.data(), stone.w.data() + stone.w.size(), ","),
+                       stored ? "stored" : "evaluated");
+  }
+  return csv;
+}
 
 // The whole Pareto front: one row per point, one column per objective.
 std::string pareto_csv(const Layout& layout, const std::vector<std::string>& objectives, double gamma) {
@@ -34,6 +77,10 @@ std::string pareto_csv(const Layout& layout, const std::vector<std::string>& obj
 }
 
 int execute(const ParetoArgs& a) {
+  if (!a.policy.empty()) {
+    write_output(a.out, policy_csv(a));
+    return 0;
+  }
   const auto world =
       make_world({.name = a.world,
                   .backend = Backend::kGrid,
@@ -80,6 +127,14 @@ std::function<int()> add_pareto_command(CLI::App& app) {
       ->check(CLI::IsMember({"ccs", "pareto"}))
       ->capture_default_str();
   cmd->add_option("--out", args->out, "CSV file to write (default: stdout)")->check(kPath);
+  cmd->add_option("--policy", args->policy,
+                  "A coverage set (.rpbcs): print its policies' value vectors in the layout instead (stored, "
+                  "else evaluated greedily on the grid model)")
+      ->check(kPath);
+  cmd->add_option("--episodes", args->episodes, "Evaluation episodes per policy of --policy")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "The evaluation's seed (--policy)")->capture_default_str();
   return [cmd, args]() -> int { return cmd->parsed() ? execute(*args) : -1; };
 }
 
