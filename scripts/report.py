@@ -7,12 +7,15 @@ Usage: /usr/bin/python3 scripts/report.py DIR --out DIR/report/ [--rpb EXE] [--w
 Writes OUT/index.html and OUT/videos/*.mp4. The page holds, from DIR (as `rpb experiment` and
 scripts/plot.py leave it): the plan, the verdicts (figures/verdicts.md), every figure
 (figures/*.png, embedded), every table (figures/tables.md), and per world the exact convex
-coverage set (`rpb pareto`) drawn with what each algorithm's filmed policy returned, beside a short
-video of that policy (`rpb render`, faststart H.264). The policy filmed is a saved coverage set
-where DIR holds one (any `W-A.rpbcs` or `W/A/*.rpbcs` file under DIR); experiment folders keep
-none, so otherwise it is trained for the video (`rpb render --algo A --train-episodes N`, the
-world's first default preference) and the page says so. Images are embedded as data URIs; the
-videos lie beside the page in OUT/videos, so OUT is self-contained and can be moved or served.
+coverage set (`rpb pareto`) drawn with the value vectors of each algorithm's saved coverage set
+(`rpb pareto --policy`) and the return of its filmed episode, beside a short video of that policy
+(`rpb render`, faststart H.264). The sets are those `rpb experiment` saves: the first run's
+`E/W/A/policy-000.rpbcs` with its layout `policy-000.map` (the stationary comparison's first,
+docs/experiments.md "Saved coverage sets"); the exact CCS and the video are of that layout. Where
+DIR holds no saved set for an algorithm (older folders), it is trained for the video
+(`rpb render --algo A --train-episodes N`, the world's first default preference, canonical
+layout) and the page says so. Images are embedded as data URIs; the videos lie beside the page in
+OUT/videos, so OUT is self-contained and can be moved or served.
 Fails with one line and a non-zero exit on a folder that is not an experiment's.
 """
 import argparse
@@ -104,47 +107,80 @@ def run(cmd):
     return r.stdout
 
 
-def exact_ccs(rpb, world, tmp):
-    """The exact CCS of the world's canonical layout: a list of value vectors, and objective names."""
-    path = os.path.join(tmp, f"ccs-{world}.csv")
-    run([rpb, "pareto", "--world", world, "--out", path])
+def read_csv(path):
     with open(path) as f:
-        rows = list(csv.reader(f))
+        return list(csv.reader(f))
+
+
+def exact_ccs(rpb, world, layout, tmp):
+    """The exact CCS of the layout (the canonical one when None): value vectors, and objective names."""
+    path = os.path.join(tmp, f"ccs-{world}.csv")
+    run([rpb, "pareto", "--world", world, "--out", path] + (["--map", layout] if layout else []))
+    rows = read_csv(path)
     header = rows[0]
     objectives = [h for h in header if not h.startswith("w_") and h != "corner_weights" and h]
     points = [[float(x) for x in row[: len(objectives)]] for row in rows[1:] if row]
     return objectives, points
 
 
+def learned_values(rpb, world, policy, layout, tmp):
+    """The value vectors of the saved coverage set's policies in its layout (`rpb pareto --policy`)."""
+    path = os.path.join(tmp, "values.csv")
+    run([rpb, "pareto", "--world", world, "--policy", policy, "--out", path] + (["--map", layout] if layout else []))
+    rows = read_csv(path)
+    m = sum(1 for h in rows[0] if not h.startswith("w_") and h != "value")
+    return [[float(x) for x in row[:m]] for row in rows[1:] if row]
+
+
+def same_text(a, b):
+    """Whether two optional files hold the same text (both None: the canonical layout)."""
+    if a is None or b is None:
+        return a is b
+    with open(a) as f, open(b) as g:
+        return f.read() == g.read()
+
+
+# Which experiment's saved set is filmed, first found first: the stationary comparison, then the others.
+EXPERIMENT_ORDER = ["stationary", "nonstationary", "baselines", "init", "phi", "robustness", "distance"]
+
+
 def find_policy(folder, world, algo):
-    for root, _, files in os.walk(folder):
+    """The saved coverage set of `algo` in `world` and its layout (or None): (set, map or None)."""
+    found = []
+    for root, dirs, files in os.walk(folder):
+        dirs[:] = sorted(d for d in dirs if not d.startswith("."))
         for name in sorted(files):
             if not name.endswith(".rpbcs"):
                 continue
             path = os.path.join(root, name)
             parts = os.path.relpath(path, folder).split(os.sep)
             if name == f"{world}-{algo}.rpbcs" or (len(parts) >= 3 and parts[-3:-1] == [world, algo]):
-                return path
-    return None
+                rank = EXPERIMENT_ORDER.index(parts[0]) if parts[0] in EXPERIMENT_ORDER else len(EXPERIMENT_ORDER)
+                layout = path[: -len(".rpbcs")] + ".map"
+                found.append((rank, path, layout if os.path.isfile(layout) else None))
+    return min(found)[1:] if found else (None, None)
 
 
-def film(rpb, folder, world, algo, backend, out, size, train_episodes):
+def film(rpb, folder, world, algo, policy, layout, backend, out, size, train_episodes):
     width, height = size
-    policy = find_policy(folder, world, algo)
     cmd = [rpb, "render", "--world", world, "--backend", backend, "--episodes", "1", "--seed", "1",
            "--width", str(width), "--height", str(height), "--out", out]
+    if layout:
+        cmd += ["--map", layout, "--fixed-start"]
     cmd += ["--policy", policy] if policy else ["--algo", algo, "--train-episodes", str(train_episodes)]
     text = run(cmd)
     returns = [[float(x) for x in m.group(1).split(",")]
                for m in re.finditer(r"return \[([^\]]*)\]", text)]
-    source = (f"saved coverage set {html.escape(os.path.relpath(policy, folder))}" if policy else
+    source = (f"saved coverage set {html.escape(os.path.relpath(policy, folder))}"
+              + (" in its run's layout" if layout else "") if policy else
               f"trained for this report: {train_episodes} episodes at the first default preference "
-              "(the experiment folder keeps no coverage sets)")
+              "(the experiment folder keeps no coverage set for it)")
     return returns, source
 
 
-def ccs_figure(world, objectives, points, achieved):
-    """A PNG (bytes) of the exact CCS with each algorithm's filmed return; None past 2 objectives."""
+def ccs_figure(world, objectives, points, learned, achieved):
+    """A PNG (bytes) of the exact CCS with each algorithm's learned set (its policies' value
+    vectors, filled markers) and its filmed episode's return (hollow); None past 2 objectives."""
     if len(objectives) != 2:
         return None
     import matplotlib
@@ -154,15 +190,21 @@ def ccs_figure(world, objectives, points, achieved):
     pts = sorted(points)
     ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color="black", label="exact CCS", zorder=2)
     markers = "s^vDP"
-    for k, (algo, returns) in enumerate(achieved.items()):
-        for j, r in enumerate(returns):
-            ax.scatter([r[0]], [r[1]], marker=markers[k % len(markers)], s=70, zorder=3,
-                       label=algo if j == 0 else None)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, algo in enumerate(achieved):
+        colour, marker = colours[k % len(colours)], markers[k % len(markers)]
+        values = learned.get(algo, [])
+        if values:
+            ax.scatter([v[0] for v in values], [v[1] for v in values], marker=marker, s=70, zorder=3,
+                       color=colour, label=f"{algo}: learned set ({len(values)})")
+        for j, r in enumerate(achieved[algo]):
+            ax.scatter([r[0]], [r[1]], marker=marker, s=140, zorder=4, facecolors="none", edgecolors=colour,
+                       linewidths=1.5, label=f"{algo}: filmed episode" if j == 0 else None)
     ax.set_xlabel(objectives[0])
     ax.set_ylabel(objectives[1])
-    ax.set_title(f"{world}: exact CCS and the filmed policies' returns")
+    ax.set_title(f"{world}: exact CCS and the learned sets")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png")
@@ -241,23 +283,37 @@ def main():
     body.append("<h2>Coverage sets and the learned policies, per world</h2>")
     with tempfile.TemporaryDirectory() as tmp:
         for world in worlds:
-            objectives, points = exact_ccs(a.rpb, world, tmp)
-            achieved, cells = {}, []
+            found = {algo: find_policy(folder, world, algo) for algo in algorithms}
+            # The exact CCS of the layout the saved sets were learned in (the first found; the
+            # canonical layout when none is saved).
+            layouts = [layout for _, layout in found.values() if layout]
+            layout = layouts[0] if layouts else None
+            objectives, points = exact_ccs(a.rpb, world, layout, tmp)
+            achieved, learned, cells = {}, {}, []
             for algo in algorithms:
+                policy, own = found[algo]
+                own_note = ("" if not policy or same_text(own, layout) else
+                            " (learned in another layout than the CCS drawn: its set is not drawn there)")
                 name = f"{world}-{algo}.mp4"
-                returns, source = film(a.rpb, folder, world, algo, backend, os.path.join(a.out, "videos", name),
-                                       size, a.train_episodes)
+                returns, source = film(a.rpb, folder, world, algo, policy, own, backend,
+                                       os.path.join(a.out, "videos", name), size, a.train_episodes)
                 achieved[algo] = returns
+                if policy and not own_note:
+                    learned[algo] = learned_values(a.rpb, world, policy, own, tmp)
                 ret = ", ".join(f"{x:g}" for x in returns[0]) if returns else "?"
+                count = (f"; its set holds {len(learned[algo])} polic{'y' if len(learned[algo]) == 1 else 'ies'}"
+                         if algo in learned else "")
                 cells.append(f"<figure><video controls muted preload=auto src='videos/{name}'></video>"
-                             f"<figcaption><b>{html.escape(algo)}</b>: return [{ret}]<br>"
-                             f"<span class=note>{source}</span></figcaption></figure>")
+                             f"<figcaption><b>{html.escape(algo)}</b>: filmed return [{ret}]{count}<br>"
+                             f"<span class=note>{source}{own_note}</span></figcaption></figure>")
             body.append(f"<h3>{html.escape(world)}</h3><div class=world>")
-            png = ccs_figure(world, objectives, points, achieved)
+            png = ccs_figure(world, objectives, points, learned, achieved)
+            where = (f"the layout of {html.escape(os.path.relpath(layout, folder))}" if layout
+                     else "the canonical layout")
             if png:
                 body.append("<figure><img alt='exact CCS of " + html.escape(world) + "' src='data:image/png;base64,"
                             + base64.b64encode(png).decode("ascii") + "'><figcaption>exact CCS ("
-                            + html.escape(", ".join(objectives)) + ")</figcaption></figure>")
+                            + html.escape(", ".join(objectives)) + f") of {where}</figcaption></figure>")
             rows = "".join("<tr>" + "".join(f"<td>{x:g}</td>" for x in p) + "</tr>" for p in points)
             body.append("<table><tr>" + "".join(f"<th>{html.escape(o)}</th>" for o in objectives) + "</tr>"
                         + rows + "</table>")

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The experiment report (scripts/report.py, docs/rendering.md "Reports") opened in headless
 # Chromium: every image decodes (naturalWidth > 0), every video reaches readyState >= 2 with a
-# positive duration, and the console shows no error. The report is built from a copy of a
-# documented experiment folder (docs/results/paper-grid), one world, two algorithms briefly trained.
+# positive duration, and the console shows no error. The report is built from a quick-scale
+# stationary comparison on DST (grid backend, a few seconds) with the figures of a documented
+# experiment folder (docs/results/paper-grid) laid beside it: one world, two algorithms, each
+# filmed from the coverage set the experiment saved (docs/experiments.md, "Saved coverage sets").
 # Usage: report_browser_test.sh RPB_EXE SOURCE_DIR
 set -euo pipefail
 rpb=$1
@@ -12,9 +14,18 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-cp -r "$src/docs/results/paper-grid" "$dir/exp"
+"$rpb" experiment stationary --world dst --backend grid --scale quick --jobs 2 --out "$dir/exp" >/dev/null 2>&1
+cp -r "$src/docs/results/paper-grid/figures" "$dir/exp/figures"
 /usr/bin/python3 "$src/scripts/report.py" "$dir/exp" --out "$dir/exp/report" --rpb "$rpb" --worlds dst \
-  --algorithms sql,rpb --train-episodes 60 --size 320x240
+  --algorithms sql,rpb --size 320x240 >/dev/null
+# Both videos come from the saved sets, and the figure draws their policies' value vectors.
+for algo in sql rpb; do
+  grep -q "saved coverage set stationary/dst/$algo/policy-000.rpbcs in its run's layout" "$dir/exp/report/index.html" ||
+    fail "$algo was not filmed from its saved coverage set"
+done
+grep -q "trained for this report" "$dir/exp/report/index.html" && fail "a policy was trained for the report"
+[ "$(grep -o "its set holds [0-9]* polic" "$dir/exp/report/index.html" | wc -l)" -eq 2 ] ||
+  fail "the learned sets' value vectors are missing"
 
 # A folder that is no experiment's: one line, non-zero exit, no page.
 if /usr/bin/python3 "$src/scripts/report.py" "$dir" --out "$dir/none" --rpb "$rpb" 2>"$dir/err"; then
