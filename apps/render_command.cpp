@@ -41,6 +41,7 @@ struct RenderArgs {
   double hold = 1.5;
   int samples = 4;
   bool no_shadows = false;
+  int render_threads = 1;
 };
 
 Vector parse_pref(const std::string& text, const std::string& world, int objectives) {
@@ -204,7 +205,8 @@ int execute(const RenderArgs& a) {
                                  .frames_dir = frames ? frames->staging() : std::string(),
                                  .hold_seconds = a.hold,
                                  .view = *view,
-                                 .render = {.samples = a.samples, .shadows = !a.no_shadows}});
+                                 .render = {.samples = a.samples, .shadows = !a.no_shadows},
+                                 .render_threads = a.render_threads});
   if (frames) frames->commit();
   if (r.path != a.out)
     std::fprintf(stderr, "rpb render: no H.264 encoder opened; wrote Motion-JPEG to %s instead\n",
@@ -273,6 +275,11 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--samples", args->samples, "Multisampling: 4 or 1 (none)")->capture_default_str();
   cmd->add_flag("--no-shadows", args->no_shadows, "Draw without the shadow map");
+  cmd->add_option(
+         "--render-threads", args->render_threads,
+         "Threads that draw frames, each with its own contexts (the frames are the same for any count)")
+      ->check(CLI::Range(1, render::kMaxRenderThreads))
+      ->capture_default_str();
   return [cmd, args]() -> int {
     if (!cmd->parsed()) return -1;
     use_scenario(*cmd, args->world, &args->seed);

@@ -43,36 +43,47 @@ constexpr std::pair<std::uint32_t, const char*> kEventWords[] = {
     {kEventDrift, "physics drifted"},
 };
 
-// One panel of a frame on its way from the renderer to the encoder.
+// One panel of a frame as the simulation leaves it: what to draw, from where, and its HUD.
+// `hold` is nonzero for an episode's held last moment (the same picture every time it is shown).
+struct PanelJob {
+  DrawList list;
+  Camera camera;
+  Hud hud;
+  int hold = 0;
+};
+
+// One panel of a frame on its way from a renderer to the encoder.
 struct Panel {
   Image image;
   Hud hud;
 };
 
-// A frame: its panels, side by side.
+// A frame: its panels, side by side; T is PanelJob before rendering and Panel after.
+template <typename T>
 struct Frame {
-  std::vector<Panel> panels;
+  std::vector<T> panels;
   int index = 0;
 };
 
-// A bounded queue between the render thread and the encoding thread.
-class FrameQueue {
+// A bounded queue between two threads; stop() ends every wait on both sides.
+template <typename T>
+class BoundedQueue {
  public:
-  void push(Frame frame) {
+  void push(T item) {
     std::unique_lock lock(mutex_);
     space_.wait(lock, [&] { return queue_.size() < kCapacity || stopped_; });
     if (stopped_) return;
-    queue_.push_back(std::move(frame));
+    queue_.push_back(std::move(item));
     ready_.notify_one();
   }
-  std::optional<Frame> pop() {
+  std::optional<T> pop() {
     std::unique_lock lock(mutex_);
     ready_.wait(lock, [&] { return !queue_.empty() || closed_ || stopped_; });
     if (queue_.empty() || stopped_) return std::nullopt;
-    Frame f = std::move(queue_.front());
+    T item = std::move(queue_.front());
     queue_.pop_front();
     space_.notify_one();
-    return f;
+    return item;
   }
   void close() {
     std::lock_guard lock(mutex_);
@@ -87,10 +98,10 @@ class FrameQueue {
   }
 
  private:
-  static constexpr std::size_t kCapacity = 8;
+  static constexpr std::size_t kCapacity = 4;
   std::mutex mutex_;
   std::condition_variable ready_, space_;
-  std::deque<Frame> queue_;
+  std::deque<T> queue_;
   bool closed_ = false, stopped_ = false;
 };
 
@@ -145,7 +156,7 @@ std::string status_text(const Snapshot& snap) {
   return out;
 }
 
-// One filmed policy: its world, renderer and camera, and the frames of its current episode.
+// One filmed policy: its world and camera, and the frames of its current episode (to be drawn).
 class Film {
  public:
   Film(World& world, const EpisodeJob& job, const VideoSettings& vs, int width)
@@ -153,7 +164,6 @@ class Film {
     state_ = world_.reset(job.seed);
     const Layout& layout = world_.layout();
     rows_ = layout.rows, cols_ = layout.cols;
-    renderer_ = std::make_unique<Renderer>(width, vs.height, rows_, cols_, vs.render);
     width_ = width;
     margin_ = static_cast<double>(hud_band_height(vs.height, kHudLines)) / vs.height;
     if (vs.view == View::kTop) camera_ = top_view(rows_, cols_, width, vs.height, margin_);
@@ -161,7 +171,8 @@ class Film {
     rng_.emplace(derive_seed(job.seed, kPolicyStream));
   }
 
-  const Renderer& renderer() const { return *renderer_; }
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
   const Vector& total() const { return total_; }
 
   // Begins episode `episode` (1-based).
@@ -178,17 +189,20 @@ class Film {
   }
 
   // The next frame of the episode, or nothing once it has ended (then held() shows its end).
-  std::optional<Panel> next() {
+  std::optional<PanelJob> next() {
     while (pending_.empty() && !done_) act();
     if (pending_.empty()) return std::nullopt;
-    Panel p = std::move(pending_.front());
+    PanelJob p = std::move(pending_.front());
     pending_.pop_front();
     return p;
   }
 
   // The last moment of the episode, with its end reason.
-  Panel held() {
-    if (!held_) held_ = panel(world_.snapshot(), clock_);
+  PanelJob held() {
+    if (!held_) {
+      held_ = panel(world_.snapshot(), clock_);
+      held_->hold = episode_;
+    }
     return *held_;
   }
 
@@ -217,7 +231,7 @@ class Film {
       end_ = fmt::format("END: truncated at the step limit {}", spec_.step_limit);
   }
 
-  Panel panel(const Snapshot& snap, double t) {
+  PanelJob panel(const Snapshot& snap, double t) {
     DrawList list = extract_draw_list(snap);
     Camera camera = camera_;
     if (vs_.view == View::kFollow) {
@@ -259,14 +273,13 @@ class Film {
       hud.avoid.push_back({static_cast<int>(c.x()) - px, static_cast<int>(c.y()) - px,
                            static_cast<int>(c.x()) + px, static_cast<int>(c.y()) + px});
     }
-    return {.image = renderer_->draw(list, camera), .hud = std::move(hud)};
+    return {.list = std::move(list), .camera = camera, .hud = std::move(hud)};
   }
 
   World& world_;
   const EpisodeJob& job_;
   const VideoSettings& vs_;
   const WorldSpec& spec_;
-  std::unique_ptr<Renderer> renderer_;
   Camera camera_;
   std::optional<Rng> rng_;
   int rows_ = 0, cols_ = 0, width_ = 0;
@@ -279,8 +292,68 @@ class Film {
   std::string end_;
   std::vector<std::pair<double, std::uint32_t>> events_;  // (simulated time, Event bits)
   double last_attack_ = -1e9;
-  std::deque<Panel> pending_;
-  std::optional<Panel> held_;  // the episode's last moment, rendered once
+  std::deque<PanelJob> pending_;
+  std::optional<PanelJob> held_;  // the episode's last moment
+};
+
+// Frame buffers handed back by the encoder for the render threads to fill again: a fresh
+// buffer of a frame's size costs page faults on every frame (docs/rendering.md, "Speed").
+class ImagePool {
+ public:
+  // A copy of `image` in a recycled buffer.
+  Image copy(const Image& image) {
+    Image out;
+    {
+      std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        out = std::move(free_.back());
+        free_.pop_back();
+      }
+    }
+    out.width = image.width, out.height = image.height;
+    out.rgb.assign(image.rgb.begin(), image.rgb.end());
+    return out;
+  }
+  void give(Image image) {
+    if (image.rgb.empty()) return;  // moved into the video's frame
+    std::lock_guard lock(mutex_);
+    if (free_.size() < kKept) free_.push_back(std::move(image));
+  }
+
+ private:
+  static constexpr std::size_t kKept = 32;
+  std::mutex mutex_;
+  std::vector<Image> free_;
+};
+
+// A render thread's renderers, one per panel, and the held moment each drew last.
+class RenderWorker {
+ public:
+  RenderWorker(const std::vector<std::unique_ptr<Film>>& films, int panel_width, const VideoSettings& vs) {
+    for (const auto& f : films)
+      renderers_.push_back(
+          std::make_unique<Renderer>(panel_width, vs.height, f->rows(), f->cols(), vs.render));
+    held_.resize(films.size());
+  }
+  const Renderer& renderer() const { return *renderers_.front(); }
+
+  Frame<Panel> draw(Frame<PanelJob>& job, ImagePool& pool) {
+    Frame<Panel> frame{.index = job.index};
+    for (std::size_t i = 0; i < job.panels.size(); ++i) {
+      PanelJob& p = job.panels[i];
+      auto& [hold, image] = held_[i];
+      if (p.hold == 0 || p.hold != hold) {
+        image = renderers_[i]->draw(p.list, p.camera);
+        hold = p.hold;
+      }
+      frame.panels.push_back({.image = pool.copy(image), .hud = std::move(p.hud)});
+    }
+    return frame;
+  }
+
+ private:
+  std::vector<std::unique_ptr<Renderer>> renderers_;
+  std::vector<std::pair<int, Image>> held_;  // per panel: the hold it drew last (0: none), its image
 };
 
 // Panels side by side into one image.
@@ -335,65 +408,100 @@ VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vect
   for (int i = 0; i < n; ++i)
     films.push_back(std::make_unique<Film>(*worlds[static_cast<std::size_t>(i)],
                                            jobs[static_cast<std::size_t>(i)], vs, panel_width));
+  // Frame k is drawn by render thread k mod T, each with its own contexts, so that one thread's
+  // setup overlaps another's rasterisation; the encoder takes the frames back in order
+  // (docs/rendering.md, "Speed").
+  const int threads = std::clamp(vs.render_threads, 1, kMaxRenderThreads);
+  std::vector<std::unique_ptr<RenderWorker>> workers;
+  for (int t = 0; t < threads; ++t) workers.push_back(std::make_unique<RenderWorker>(films, panel_width, vs));
   VideoWriter writer(vs.out, panel_width * n, vs.height, vs.fps);
 
-  FrameQueue queue;
-  std::exception_ptr encode_failure;
+  std::vector<BoundedQueue<Frame<PanelJob>>> to_render(static_cast<std::size_t>(threads));
+  std::vector<BoundedQueue<Frame<Panel>>> rendered(static_cast<std::size_t>(threads));
+  ImagePool pool;
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto fail = [&](std::exception_ptr e) {
+    {
+      std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::move(e);
+    }
+    for (auto& q : to_render) q.stop();
+    for (auto& q : rendered) q.stop();
+  };
+  std::vector<std::thread> renderers;
+  for (int t = 0; t < threads; ++t)
+    renderers.emplace_back([&, t] {
+      const auto k = static_cast<std::size_t>(t);
+      try {
+        while (auto job = to_render[k].pop()) rendered[k].push(workers[k]->draw(*job, pool));
+        rendered[k].close();
+      } catch (...) {
+        fail(std::current_exception());
+      }
+    });
   std::thread encoder([&] {
     try {
-      while (auto frame = queue.pop()) {
+      for (int index = 0;; ++index) {
+        auto frame = rendered[static_cast<std::size_t>(index % threads)].pop();
+        if (!frame) break;
         for (Panel& p : frame->panels) draw_hud(p.image, p.hud);
-        const Image image = side_by_side(frame->panels);
+        Image image = side_by_side(frame->panels);
         if (!vs.frames_dir.empty())
           write_png(
               (std::filesystem::path(vs.frames_dir) / fmt::format("frame-{:06}.png", frame->index)).string(),
               image);
         writer.write(image);
+        pool.give(std::move(image));
+        for (Panel& p : frame->panels) pool.give(std::move(p.image));
       }
     } catch (...) {
-      encode_failure = std::current_exception();
-      queue.stop();
+      fail(std::current_exception());
     }
   });
+  auto join = [&] {
+    for (auto& q : to_render) q.close();
+    for (auto& r : renderers) r.join();
+    encoder.join();
+  };
 
   int index = 0;
+  auto push = [&](Frame<PanelJob> frame) {
+    to_render[static_cast<std::size_t>(frame.index % threads)].push(std::move(frame));
+  };
   std::vector<std::vector<Vector>> returns(films.size());
   try {
     for (int episode = 1; episode <= jobs.front().episodes; ++episode) {
       for (auto& f : films) f->begin(episode);
-      std::vector<std::optional<Panel>> last(films.size());
       for (bool running = true; running;) {
         running = false;
-        Frame frame{.index = index};
-        for (std::size_t i = 0; i < films.size(); ++i) {
-          std::optional<Panel> p = films[i]->next();
+        Frame<PanelJob> frame{.index = index};
+        for (auto& f : films) {
+          std::optional<PanelJob> p = f->next();
           if (p) {
             running = true;
             frame.panels.push_back(std::move(*p));
           } else {
-            frame.panels.push_back(films[i]->held());
+            frame.panels.push_back(f->held());
           }
         }
         if (running) {
           ++index;
-          queue.push(std::move(frame));
+          push(std::move(frame));
         }
       }
       for (long k = std::lround(vs.hold_seconds * vs.fps); k > 0; --k) {
-        Frame frame{.index = index++};
+        Frame<PanelJob> frame{.index = index++};
         for (auto& f : films) frame.panels.push_back(f->held());
-        queue.push(std::move(frame));
+        push(std::move(frame));
       }
       for (std::size_t i = 0; i < films.size(); ++i) returns[i].push_back(films[i]->total());
     }
   } catch (...) {
-    queue.stop();
-    encoder.join();
-    throw;
+    fail(std::current_exception());
   }
-  queue.close();
-  encoder.join();
-  if (encode_failure) std::rethrow_exception(encode_failure);
+  join();
+  if (failure) std::rethrow_exception(failure);
   writer.close();
   return {.path = writer.path(),
           .codec = writer.codec(),
@@ -402,7 +510,7 @@ VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vect
           .width = panel_width * n,
           .height = vs.height,
           .seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
-          .gl_renderer = films.front()->renderer().gl_renderer(),
+          .gl_renderer = workers.front()->renderer().gl_renderer(),
           .returns = std::move(returns)};
 }
 

@@ -263,6 +263,10 @@ struct Renderer::Impl {
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   GLuint shadow_fbo = 0, shadow_texture = 0;
   Eigen::Matrix4f light_vp = Eigen::Matrix4f::Identity();
+  // The casters the shadow map holds: a frame whose casters are the same reuses it.
+  std::vector<DrawItem> casters, last_casters;
+  bool shadow_valid = false;
+  std::string gl_renderer;
 
   ~Impl() {
     if (context) OSMesaDestroyContext(context);
@@ -295,8 +299,9 @@ Renderer::Renderer(int width, int height, int rows, int cols, const RenderSettin
   if (!OSMesaMakeCurrent(s.context, s.rgba.data(), GL_UNSIGNED_BYTE, width, height))
     throw RenderError("cannot make the OSMesa context current");
   // A libGL linked ahead of libOSMesa turns every gl* call into a silent no-op (docs/platform.md).
-  if (glGetString(GL_RENDERER) == nullptr)
-    throw RenderError("OpenGL calls do not reach OSMesa (is libGL linked first?)");
+  const auto* gl_name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (gl_name == nullptr) throw RenderError("OpenGL calls do not reach OSMesa (is libGL linked first?)");
+  s.gl_renderer = gl_name;
   s.image = {.width = width,
              .height = height,
              .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
@@ -365,14 +370,13 @@ Renderer::Renderer(int width, int height, int rows, int cols, const RenderSettin
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glEnable(GL_DEPTH_TEST);
+  // Released, so that the thread that draws (draw() makes it current) may be another one.
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
 }
 
 Renderer::~Renderer() = default;
 
-std::string Renderer::gl_renderer() const {
-  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return name ? name : "";
-}
+std::string Renderer::gl_renderer() const { return impl_->gl_renderer; }
 
 int Renderer::samples() const { return impl_->samples; }
 
@@ -381,16 +385,22 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   OSMesaMakeCurrent(s.context, s.rgba.data(), GL_UNSIGNED_BYTE, s.image.width, s.image.height);
   const int w = s.image.width, h = s.image.height;
 
-  // 1. The shadow map: depth from the light.
-  if (s.settings.shadows) {
+  // 1. The shadow map: depth from the light, redrawn only when a caster moved or changed.
+  s.casters.clear();
+  if (s.settings.shadows)
+    for (const DrawItem& item : list.items)
+      if (item.z + item.sz / 2 >= 0.05)
+        s.casters.push_back(item);  // flat things cast no shadow worth the time
+  if (s.settings.shadows && !(s.shadow_valid && s.casters == s.last_casters)) {
+    std::swap(s.casters, s.last_casters);
+    s.shadow_valid = true;
     glBindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo);
     glViewport(0, 0, s.settings.shadow_size, s.settings.shadow_size);
     glClear(GL_DEPTH_BUFFER_BIT);
     glUseProgram(s.depth_program);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 4.0f);
-    for (const DrawItem& item : list.items) {
-      if (item.z + item.sz / 2 < 0.05) continue;  // flat things cast no shadow worth the time
+    for (const DrawItem& item : s.last_casters) {
       const Eigen::Matrix4f mvp = s.light_vp * model_of(item);
       glUniformMatrix4fv(s.u_depth_mvp, 1, GL_FALSE, mvp.data());
       const Mesh& mesh = s.shapes[static_cast<int>(item.shape)];

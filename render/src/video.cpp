@@ -199,6 +199,7 @@ void write_png(const std::string& path, const Image& image) {
 
 struct VideoWriter::Impl {
   cv::VideoWriter writer;
+  cv::Mat bgr;  // each frame converted into the same buffer (a fresh one page-faults every frame)
   std::string path, temporary, codec;
   int width = 0, height = 0, frames = 0;
   bool open = false, faststart = false;
@@ -262,7 +263,9 @@ void VideoWriter::write(const Image& image) {
       image.rgb.size() != static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height) * 3)
     throw VideoError(
         fmt::format("frame is {}x{}, the video {}x{}", image.width, image.height, s.width, s.height));
-  s.writer.write(to_bgr(image));
+  const cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::cvtColor(rgb, s.bgr, cv::COLOR_RGB2BGR);
+  s.writer.write(s.bgr);
   ++s.frames;
 }
 

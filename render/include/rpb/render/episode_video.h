@@ -3,8 +3,9 @@
 // seconds of the episode), several per action, each the world's own scene at that fraction of the
 // action (World::snapshot_at): the agent along the path the physics ticks took, moving hazards by
 // their continuous motion, the statuses (victims, resources) those of the last completed action.
-// The HUD tells the story (docs/rendering.md, "The HUD"). Rendering runs on the calling thread and
-// the HUD and encoding on another, with a bounded queue between them.
+// The HUD tells the story (docs/rendering.md, "The HUD"). The simulation runs on the calling
+// thread, the drawing on render threads (VideoSettings::render_threads), the HUD and encoding on
+// another, with bounded queues between them.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,9 @@ struct EpisodeJob {
   double action_seconds = 0.25;  ///< Simulated duration of one action (the world's physics setting).
 };
 
+/// The most render threads a film uses.
+inline constexpr int kMaxRenderThreads = 8;
+
 /// How to film it.
 struct VideoSettings {
   int width = 640;  ///< The whole video's; a comparison splits it between its panels.
@@ -42,6 +46,11 @@ struct VideoSettings {
   double hold_seconds = 1.5;  ///< How long the last moment of each episode is shown.
   View view = View::kOblique;
   RenderSettings render;
+  /// Threads that draw frames, each with its own OSMesa contexts (frame k on thread k mod T), so
+  /// that one thread's scene setup may overlap another's rasterisation; the simulation stays on
+  /// the calling thread. The frames are the same for any count; 2 was no faster than 1 on the
+  /// loaded 2-core machine (docs/rendering.md, "Speed").
+  int render_threads = 1;
 };
 
 /// What filming produced.
