@@ -512,6 +512,12 @@ int run_merge(const std::string& out, const std::vector<std::string>& sources) {
   if (existed) {
     check_plan(out, *plan);
     add_units(units, read_units(out, *plan));
+    for (auto& [relative, bytes] : saved_policies(out)) {
+      const auto it = policies.find(relative);
+      if (it != policies.end() && it->second.second != bytes)
+        throw std::runtime_error(fmt::format("'{}' differs between '{}' and '{}'", quote_path(relative),
+                                             quote_path(it->second.first), quote_path(out)));
+    }
   }
   const FinishedUnit finished = units_of(units, *plan);
   const auto cells = make_cells(*plan, sweeps_in(finished));
