@@ -1,72 +1,17 @@
 // The closed-form disc of planar.h.
 #include "rpb/physics/planar.h"
 
-#include <cmath>
-#include <limits>
+#include "planar_geometry.h"
 
 namespace rpb::physics {
-namespace {
-
-// Distance the disc is left from a box after a contact, metres, so that the next sweep starts
-// outside it.
-constexpr double kSkin = 1e-9;
-// Tolerance on "outside a face" for a sweep that starts at the skin, metres.
-constexpr double kSlop = 1e-7;
-
-double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-Vec2 add(Vec2 a, Vec2 b, double s = 1.0) { return {a.x + s * b.x, a.y + s * b.y}; }
-
-// The motion over `t` seconds from velocity `v` under acceleration `a` and friction rate `k`.
-struct Motion {
-  Vec2 velocity;
-  Vec2 displacement;
-};
-
-Motion integrate(Vec2 v, Vec2 a, double k, double t) {
-  if (k == 0.0) return {add(v, a, t), {v.x * t + 0.5 * a.x * t * t, v.y * t + 0.5 * a.y * t * t}};
-  const double decay = -std::expm1(-k * t);  // 1 - e^{-kt}, accurate for small kt
-  const Vec2 terminal{a.x / k, a.y / k};
-  return {{v.x * (1 - decay) + terminal.x * decay, v.y * (1 - decay) + terminal.y * decay},
-          {terminal.x * t + (v.x - terminal.x) * decay / k, terminal.y * t + (v.y - terminal.y) * decay / k}};
-}
-
-struct Hit {
-  double t = std::numeric_limits<double>::infinity();  // fraction of the sweep
-  Vec2 normal;
-};
-
-// A face of the grown box: the sweep crosses the line coordinate `plane` of axis `axis` while
-// the other coordinate lies in [lo, hi].
-void face(Vec2 p, Vec2 d, int axis, double plane, double sign, double lo, double hi, Hit& best) {
-  const double pa = axis == 0 ? p.x : p.y, da = axis == 0 ? d.x : d.y;
-  const double pb = axis == 0 ? p.y : p.x, db = axis == 0 ? d.y : d.x;
-  // Moving towards the face (against its outward normal `sign`) from outside it.
-  if (!(da * sign < 0) || (pa - plane) * sign < -kSlop) return;
-  const double t = std::max(0.0, (plane - pa) / da);
-  if (t > 1 || t >= best.t) return;
-  const double b = pb + t * db;
-  if (b < lo || b > hi) return;
-  best.t = t;
-  best.normal = axis == 0 ? Vec2{sign, 0} : Vec2{0, sign};
-}
-
-// A rounded corner of the grown box: the circle of radius `r` around `c`.
-void corner(Vec2 p, Vec2 d, Vec2 c, double r, Hit& best) {
-  const Vec2 m{p.x - c.x, p.y - c.y};
-  const double b = dot(m, d), cc = dot(m, m) - r * r, dd = dot(d, d);
-  if (b >= 0 || cc < -kSlop || dd == 0) return;
-  const double disc = b * b - dd * cc;
-  if (disc < 0) return;
-  const double t = std::max(0.0, (-b - std::sqrt(disc)) / dd);
-  if (t > 1 || t >= best.t) return;
-  const Vec2 at = add(p, d, t);
-  const double len = std::hypot(at.x - c.x, at.y - c.y);
-  if (len == 0) return;
-  best.t = t;
-  best.normal = {(at.x - c.x) / len, (at.y - c.y) / len};
-}
-
-}  // namespace
+using internal::add;
+using internal::corner;
+using internal::dot;
+using internal::face;
+using internal::Hit;
+using internal::integrate;
+using internal::kSkin;
+using internal::Motion;
 
 int PlanarDisc::advance(Vec2 force, double seconds, Vec2 current) {
   const double k = settings_.friction, r = settings_.radius;
