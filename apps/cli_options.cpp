@@ -114,6 +114,13 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
          "--velocity-state", args.velocity_state,
          "Force dynamics: on (the state holds the velocity class still/E/W/N/S) or off (the cell alone)")
       ->capture_default_str();
+  cmd.add_option("--debris", args.debris,
+                 "Force dynamics: on (roll the world's debris, which the agent pushes and which block where "
+                 "they lie) or off")
+      ->capture_default_str();
+  cmd.add_option("--pursuit", args.pursuit,
+                 "Force dynamics: on (the world's enemies pursue the agent inside their zone) or off")
+      ->capture_default_str();
 }
 
 }  // namespace rpb::app

@@ -143,6 +143,14 @@ std::vector<Key> physics_keys() {
        [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
          w.velocity_state = r.boolean(j, key) ? "on" : "off";
        }},
+      {"debris", "--debris",
+       [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
+         w.debris = r.boolean(j, key) ? "on" : "off";
+       }},
+      {"pursuit", "--pursuit",
+       [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
+         w.pursuit = r.boolean(j, key) ? "on" : "off";
+       }},
   };
 }
 
@@ -196,6 +204,8 @@ const std::map<std::string, Copy>& copies() {
     RPB_COPY("--magnitude-noise", magnitude_noise);
     RPB_COPY("--still-speed", still_speed);
     RPB_COPY("--velocity-state", velocity_state);
+    RPB_COPY("--debris", debris);
+    RPB_COPY("--pursuit", pursuit);
     RPB_COPY("--current", current);
     RPB_COPY("--drift", drift);
 #undef RPB_COPY

@@ -51,6 +51,15 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
                            .velocity_state = args.velocity_state == "on",
                            .current_per_depth = args.current};
   for (const std::string& d : args.drift) options.drift.push_back(parse_drift(d));
+  if (args.debris != "on" && args.debris != "off")
+    throw std::invalid_argument(fmt::format("--debris must be on or off, got '{}'", excerpt(args.debris)));
+  options.debris = args.debris == "on";
+  // The world's debris, here already so that outputs record them (make_world takes them again).
+  if (options.debris) options.physics.force.debris = world_definition(args.world).debris;
+  if (args.pursuit != "on" && args.pursuit != "off")
+    throw std::invalid_argument(fmt::format("--pursuit must be on or off, got '{}'", excerpt(args.pursuit)));
+  options.pursuit = args.pursuit == "on";
+  if (options.pursuit) options.physics.force.pursuit = world_definition(args.world).pursuit;
   return options;
 }
 
@@ -110,6 +119,20 @@ nlohmann::ordered_json physics_json(const PhysicsSettings& p, const std::vector<
     j["still_speed_m_per_s"] = f.still_speed;
     j["velocity_state"] = f.velocity_state;
     j["current_m_per_s_per_m"] = f.current_per_depth;
+    if (!f.debris.empty()) {  // recorded only when on, so that outputs without debris stay as they were
+      nlohmann::ordered_json debris = nlohmann::ordered_json::array();
+      for (const Debris& d : f.debris)
+        debris.push_back({{"row", d.row},
+                          {"col", d.col},
+                          {"radius_m", d.radius},
+                          {"mass_kg", d.mass},
+                          {"friction_per_s", d.friction}});
+      j["debris"] = debris;
+    }
+    if (f.pursuit.zone > 0)  // likewise
+      j["pursuit"] = {{"kind", kind_info(f.pursuit.kind).name},
+                      {"zone_m", f.pursuit.zone},
+                      {"speed_m_per_s", f.pursuit.speed}};
     nlohmann::ordered_json drifts = nlohmann::ordered_json::array();
     for (const Drift& d : drift)
       drifts.push_back({{"parameter", drift_name(d)},

@@ -36,7 +36,9 @@ struct WorldArgs {
   double current = ForceSettings{}.current_per_depth;  ///< m/s per metre of depth.
   std::vector<std::string> drift;                      ///< "PARAMETER=LOW:HIGH,every=N" each (parse_drift).
   std::string velocity_state = "on";  ///< "on" or "off": the force dynamics' state holds the velocity class.
-  std::string scenario;               ///< The scenario file the values came from (empty: none).
+  std::string debris = "off";         ///< "on" or "off": the force dynamics rolls the world's debris.
+  std::string pursuit = "off";  ///< "on" or "off": the world's enemies pursue the agent (force dynamics).
+  std::string scenario;         ///< The scenario file the values came from (empty: none).
   nlohmann::ordered_json scenario_record;  ///< What outputs record of it (null: none).
 };
 

@@ -17,8 +17,11 @@ add_executable(rpb_tests
   learning/sql_test.cpp
   learning/world_batch_test.cpp
   physics/planar_test.cpp
+  physics/planar_system_test.cpp
   physics/scene_test.cpp
   worlds/force_test.cpp
+  worlds/debris_test.cpp
+  worlds/pursuit_test.cpp
   worlds/agreement_test.cpp
   worlds/determinism_test.cpp
   worlds/dst_test.cpp

@@ -219,7 +219,9 @@ void bind_worlds(py::module_& m) {
       .def_readwrite("still_speed", &WorldArgs::still_speed)
       .def_readwrite("current", &WorldArgs::current)
       .def_readwrite("drift", &WorldArgs::drift)
-      .def_readwrite("velocity_state", &WorldArgs::velocity_state);
+      .def_readwrite("velocity_state", &WorldArgs::velocity_state)
+      .def_readwrite("debris", &WorldArgs::debris)
+      .def_readwrite("pursuit", &WorldArgs::pursuit);
 
   m.def("world_names", &world_names, "The registered worlds, in the order `rpb worlds` lists them");
   m.def("world_info", [](const std::string& name) {

@@ -199,6 +199,15 @@ python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["config"]["physics"]
 expect_error "unknown dynamics" "unknown dynamics 'jet' \(expected servo or force\)" simulate --dynamics jet
 expect_error "force on the grid" "force dynamics needs the bullet backend" simulate --dynamics force --backend grid
 expect_error "restitution out of range" "--restitution: must be a number in \[0, 1\]" simulate --dynamics force --restitution 2
+# Rolling debris: replays bit-identically on any --jobs, recorded in the summary; servo refuses it.
+for j in 1 2; do
+  "$rpb" run --world sar --dynamics force --debris on --runs 3 --episodes-per-pref 10 --prefs paper --jobs $j --out "$tmp/debris-$j" >/dev/null 2>&1 || fail "debris run --jobs $j"
+done
+cmp -s "$tmp/debris-1/episodes.csv" "$tmp/debris-2/episodes.csv" && cmp -s "$tmp/debris-1/summary.json" "$tmp/debris-2/summary.json" && pass || fail "debris differs between --jobs 1 and 2"
+python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["config"]["physics"]; assert len(p["debris"])==3 and p["debris"][0]["mass_kg"]==2, p' "$tmp/debris-1/summary.json" && pass || fail "debris run summary lacks its debris"
+python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["config"]["physics"]; assert "debris" not in p, p' "$tmp/force-1/summary.json" && pass || fail "a run without debris records some"
+expect_error "debris in servo" "rolling debris needs the force dynamics" simulate --debris on
+expect_error "debris not on or off" "--debris must be on or off, got 'maybe'" simulate --dynamics force --debris maybe
 
 # Scenario files: values, command-line overrides, the record in outputs, line-precise errors.
 cat >"$tmp/s.json" <<'JSON'

@@ -86,7 +86,8 @@ class Environment final : public World {
 
   Snapshot snapshot_at(double fraction) const override {
     if (step_ == 0 || samples_.empty() || fraction >= 1.0) return snapshot();
-    return scene(static_cast<double>(step_ - 1) + fraction, agent_at(fraction), before_);
+    return scene(static_cast<double>(step_ - 1) + fraction, agent_at(fraction), before_, debris_at(fraction),
+                 pursuers_at(fraction));
   }
 
  private:
@@ -111,8 +112,16 @@ class Environment final : public World {
     Move move;
     if (observer) {
       samples_.assign(1, {0.0, motion_.agent_position()});
+      const auto debris = motion_.debris();
+      debris_samples_.assign(1, {debris.begin(), debris.end()});
+      const auto chasers = motion_.pursuers();
+      pursuer_samples_.assign(1, {chasers.begin(), chasers.end()});
       const TickObserver record = [&](double f, Point p) {
         samples_.push_back({f, p});
+        const auto now = motion_.debris();
+        debris_samples_.emplace_back(now.begin(), now.end());
+        const auto chasing = motion_.pursuers();
+        pursuer_samples_.emplace_back(chasing.begin(), chasing.end());
         (*observer)(f, p);
       };
       move = motion_.move(action, step_, &record);
@@ -148,21 +157,64 @@ class Environment final : public World {
     return samples_.back().second;
   }
 
+  // The debris at `fraction` of the last observed action, interpolated as agent_at does.
+  std::vector<DebrisPose> debris_at(double fraction) const {
+    for (std::size_t i = 1; i < samples_.size() && i < debris_samples_.size(); ++i) {
+      const double f0 = samples_[i - 1].first, f1 = samples_[i].first;
+      if (fraction > f1) continue;
+      const double t = f1 > f0 ? (fraction - f0) / (f1 - f0) : 1.0;
+      std::vector<DebrisPose> out = debris_samples_[i];
+      const std::vector<DebrisPose>& before = debris_samples_[i - 1];
+      for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
+        out[d].at = {before[d].at.x + (out[d].at.x - before[d].at.x) * t,
+                     before[d].at.y + (out[d].at.y - before[d].at.y) * t};
+      return out;
+    }
+    const auto now = motion_.debris();
+    return {now.begin(), now.end()};
+  }
+
+  // The pursuers at `fraction` of the last observed action, interpolated as agent_at does.
+  std::vector<Point> pursuers_at(double fraction) const {
+    for (std::size_t i = 1; i < samples_.size() && i < pursuer_samples_.size(); ++i) {
+      const double f0 = samples_[i - 1].first, f1 = samples_[i].first;
+      if (fraction > f1) continue;
+      const double t = f1 > f0 ? (fraction - f0) / (f1 - f0) : 1.0;
+      std::vector<Point> out = pursuer_samples_[i];
+      const std::vector<Point>& before = pursuer_samples_[i - 1];
+      for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
+        out[d] = {before[d].x + (out[d].x - before[d].x) * t, before[d].y + (out[d].y - before[d].y) * t};
+      return out;
+    }
+    const auto now = motion_.pursuers();
+    return {now.begin(), now.end()};
+  }
+
   // The scene with hazards at `time` (actions since the episode began), the agent at `agent`,
-  // and the objects' statuses as `state` has them.
-  Snapshot scene(double time, Point agent, const typename Rules::State& state) const {
+  // the debris at `debris` (where they are now when empty), and the objects' statuses as `state`
+  // has them.
+  Snapshot scene(double time, Point agent, const typename Rules::State& state,
+                 const std::vector<DebrisPose>& debris_then = {},
+                 const std::vector<Point>& pursuers_then = {}) const {
+    const auto pursuers_now = motion_.pursuers();
+    const std::span<const Point> chasers =
+        pursuers_then.empty() ? pursuers_now : std::span<const Point>(pursuers_then);
     Snapshot snap{
         .world = spec_.name, .rows = layout_.rows, .cols = layout_.cols, .episode = episode_, .step = step_};
     std::vector<Body> items;
     for (std::size_t i = 0; i < layout_.items.size(); ++i) {
       const Item& item = layout_.items[i];
-      const Point p = item.moves() ? item_position_at(layout_, item, time) : cell_center(layout_, item.cell);
+      const int slot = motion_.pursuer_slot(i);
+      const Point p = slot >= 0 && static_cast<std::size_t>(slot) < chasers.size()
+                          ? chasers[static_cast<std::size_t>(slot)]
+                      : item.moves() ? item_position_at(layout_, item, time)
+                                     : cell_center(layout_, item.cell);
       items.push_back(Body{.kind = kind_info(item.kind).body,
                            .x = p.x,
                            .y = p.y,
                            .z = 0.5,
                            .value = item.value,
-                           .moving = item.moves(),
+                           .moving = item.moves() || slot >= 0,
                            .item = static_cast<int>(i)});
     }
     Rules::describe(model_, state, items);
@@ -181,6 +233,16 @@ class Environment final : public World {
       snap.bodies.push_back({.kind = BodyKind::kHome, .x = p.x, .y = p.y, .z = 0.0, .size_z = 0.05});
     }
     snap.bodies.insert(snap.bodies.end(), items.begin(), items.end());
+    for (const DebrisPose& p :
+         debris_then.empty() ? motion_.debris() : std::span<const DebrisPose>(debris_then))
+      snap.bodies.push_back({.kind = BodyKind::kDebris,
+                             .x = p.at.x,
+                             .y = p.at.y,
+                             .z = p.radius,
+                             .size_x = 2 * p.radius,
+                             .size_y = 2 * p.radius,
+                             .size_z = 2 * p.radius,
+                             .moving = true});
     const double d = 2 * options_.physics.agent_radius;
     snap.bodies.push_back({.kind = BodyKind::kAgent,
                            .x = agent.x,
@@ -240,8 +302,10 @@ class Environment final : public World {
   bool random_start_;
   Rng rng_;
   typename Rules::State state_{};
-  typename Rules::State before_{};                 // the state before the last action
-  std::vector<std::pair<double, Point>> samples_;  // the agent's path during the last observed action
+  typename Rules::State before_{};                       // the state before the last action
+  std::vector<std::pair<double, Point>> samples_;        // the agent's path during the last observed action
+  std::vector<std::vector<DebrisPose>> debris_samples_;  // the debris at each of samples_
+  std::vector<std::vector<Point>> pursuer_samples_;      // the pursuers at each of samples_
   std::int64_t episode_ = 0;
   std::int64_t step_ = 0;
   std::uint32_t episode_events_ = 0;

@@ -303,6 +303,7 @@ const std::pair<BodyKind, Look> kStructures[] = {
       .colour = {0.20f, 0.60f, 0.22f},
       .top = Rgb{0.30f, 0.78f, 0.32f}}},
     {BodyKind::kAgent, {.shape = Shape::kSphere, .colour = {0.10f, 0.50f, 1.00f}, .sized_by_body = true}},
+    {BodyKind::kDebris, {.shape = Shape::kSphere, .colour = {0.42f, 0.40f, 0.36f}, .sized_by_body = true}},
 };
 
 }  // namespace

@@ -151,6 +151,7 @@ void ForceMotion::load(const Layout& layout) {
     const Point p = cell_center(layout, c);
     boxes.push_back({p.x - 0.5, p.y - 0.5, p.x + 0.5, p.y + 0.5});
   }
+  system_.set_boxes(boxes);
   disc_.set_boxes(std::move(boxes));
   centres_.clear();
   moving_.clear();
@@ -158,12 +159,88 @@ void ForceMotion::load(const Layout& layout) {
     centres_.push_back(cell_center(layout, layout.items[i].cell));
     if (layout.items[i].moves()) moving_.push_back(static_cast<int>(i));
   }
+  slot_.clear();
+  pursuer_items_.clear();
+  if (settings_.force.pursuit.zone > 0) {
+    slot_.assign(layout.items.size(), -1);
+    for (std::size_t i = 0; i < layout.items.size(); ++i)
+      if (layout.items[i].kind == settings_.force.pursuit.kind) {
+        slot_[i] = static_cast<int>(pursuer_items_.size());
+        pursuer_items_.push_back(static_cast<int>(i));
+      }
+  }
+  chase_.assign(pursuer_items_.size(), {});
 }
 
-void ForceMotion::place(int cell, std::int64_t) {
+void ForceMotion::pursue(double time, double dt) {
+  const Pursuit& p = settings_.force.pursuit;
+  const Point agent = agent_position();
+  for (std::size_t j = 0; j < chase_.size(); ++j) {
+    const Item& item = layout_->items[static_cast<std::size_t>(pursuer_items_[j])];
+    const Point post = item_position_at(*layout_, item, time);
+    const bool inside = std::hypot(agent.x - post.x, agent.y - post.y) <= p.zone;
+    const Point target = inside ? agent : post;
+    Point& at = chase_[j];
+    const double dx = target.x - at.x, dy = target.y - at.y, gap = std::hypot(dx, dy);
+    const double step = p.speed * dt;
+    if (gap <= step) {
+      at = target;
+    } else {
+      at = {at.x + dx * (step / gap), at.y + dy * (step / gap)};
+    }
+  }
+}
+
+void ForceMotion::place(int cell, std::int64_t step) {
   cell_ = cell;
   const Point p = cell_center(*layout_, cell);
   disc_.place({p.x, p.y});
+  if (step == 0)
+    for (std::size_t j = 0; j < chase_.size(); ++j)
+      chase_[j] =
+          item_position_at(*layout_, layout_->items[static_cast<std::size_t>(pursuer_items_[j])], 0.0);
+  const std::vector<Debris>& debris = settings_.force.debris;
+  if (debris.empty()) return;
+  if (step == 0) {
+    system_.clear_bodies();
+    system_.add_body(disc_.settings(), disc_.position());
+    debris_.clear();
+    for (const Debris& d : debris) {
+      if (d.row < 0 || d.row >= layout_->rows || d.col < 0 || d.col >= layout_->cols) continue;
+      const int home = layout_->cell(d.row, d.col);
+      if (layout_->is_solid(home) || home == cell) continue;
+      const Point at = cell_center(*layout_, home);
+      system_.add_body({.radius = d.radius,
+                        .mass = d.mass,
+                        .friction = d.friction,
+                        .restitution = settings_.force.restitution},
+                       {at.x, at.y});
+      debris_.push_back({.at = at, .radius = d.radius});
+    }
+    currents_.assign(static_cast<std::size_t>(system_.size()), {});
+  } else {
+    system_.body(0).position = disc_.position();
+    system_.body(0).velocity = {};
+  }
+}
+
+physics::Vec2 ForceMotion::current_at(double y) const {
+  // The current flows east, its speed growing with the depth below the top row's centre.
+  const double depth = std::max(0.0, static_cast<double>(layout_->rows - 1) - y);
+  return {settings_.force.current_per_depth * depth, 0.0};
+}
+
+int ForceMotion::advance_with_debris(physics::Vec2 force, double dt) {
+  physics::DiscBody& agent = system_.body(0);
+  agent.settings = disc_.settings();  // drift may have changed them
+  for (int i = 0; i < system_.size(); ++i)
+    currents_[static_cast<std::size_t>(i)] = current_at(system_.body(i).position.y);
+  system_.advance({&force, 1}, dt, currents_);
+  disc_.place(agent.position);
+  disc_.set_velocity(agent.velocity);
+  for (int i = 1; i < system_.size(); ++i)
+    debris_[static_cast<std::size_t>(i - 1)].at = {system_.body(i).position.x, system_.body(i).position.y};
+  return system_.contacts(0);
 }
 
 int ForceMotion::velocity_class() const {
@@ -180,7 +257,10 @@ std::uint64_t ForceMotion::overlaps(double time) const {
   std::uint64_t mask = 0;
   for (std::size_t i = 0; i < centres_.size(); ++i) {
     const Item& item = layout_->items[i];
-    const Point p = item.moves() ? item_position_at(*layout_, item, time) : centres_[i];
+    const int slot = slot_.empty() ? -1 : slot_[i];
+    const Point p = slot >= 0      ? chase_[static_cast<std::size_t>(slot)]
+                    : item.moves() ? item_position_at(*layout_, item, time)
+                                   : centres_[i];
     const double dx = a.x - p.x, dy = a.y - p.y;
     if (dx * dx + dy * dy < reach * reach) mask |= std::uint64_t{1} << i;
   }
@@ -203,9 +283,14 @@ Move ForceMotion::move(int action, std::int64_t step, const TickObserver* observ
   std::uint64_t during = 0;
   int contacts = 0;
   for (int i = 0; i < ticks; ++i) {
-    // The current flows east, its speed growing with the depth below the top row's centre.
-    const double depth = std::max(0.0, static_cast<double>(layout_->rows - 1) - disc_.position().y);
-    contacts += disc_.advance(force, dt, {f.current_per_depth * depth, 0.0});
+    if (f.debris.empty()) {
+      // The current flows east, its speed growing with the depth below the top row's centre.
+      const double depth = std::max(0.0, static_cast<double>(layout_->rows - 1) - disc_.position().y);
+      contacts += disc_.advance(force, dt, {f.current_per_depth * depth, 0.0});
+    } else {
+      contacts += advance_with_debris(force, dt);
+    }
+    if (!chase_.empty()) pursue(static_cast<double>(step) + static_cast<double>(i + 1) / ticks, dt);
     if (i + 1 < ticks) during |= overlaps(static_cast<double>(step) + static_cast<double>(i + 1) / ticks);
     if (observer) (*observer)(static_cast<double>(i + 1) / ticks, agent_position());
   }

@@ -14,20 +14,33 @@
 // direction, with seeded noise in direction and magnitude, for `ticks_per_action` ticks; the
 // agent keeps its velocity between actions. Items are touched by the same rule, their overlap
 // volumes tested as circles of `sensor_radius`.
-// Every motion has `seed` (the noise stream, from each seeded reset), `set_physics` (drift; only
+// With rolling debris (ForceSettings::debris, docs/worlds.md "Rolling debris") the agent and the
+// debris lying this episode move together as a physics::PlanarSystem; without, the agent alone
+// as a PlanarDisc, exactly as before debris existed. With pursuit (ForceSettings::pursuit) the
+// pursuing items move by `pursue` after each tick and are touched where they are.
+// Every motion has `debris` (the debris bodies where they are now; none but in the force
+// dynamics), `seed` (the noise stream, from each seeded reset), `set_physics` (drift; only
 // the force dynamics drifts) and `velocity_classes` (the factor the velocity class multiplies the
 // state count by; 1 where the state holds none).
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "rpb/physics/planar.h"
+#include "rpb/physics/planar_system.h"
 #include "rpb/physics/scene.h"
 #include "rpb/worlds/rules.h"
 
 namespace rpb {
+
+/// A debris body where it is: centre (metres) and radius.
+struct DebrisPose {
+  Point at;
+  double radius = 0.0;
+};
 
 /// The grid reference model.
 class GridMotion {
@@ -38,6 +51,9 @@ class GridMotion {
   void set_physics(const PhysicsSettings&) {}
   static int velocity_classes(const PhysicsSettings&) { return 1; }
   int velocity_class() const { return 0; }
+  static std::span<const DebrisPose> debris() { return {}; }
+  static int pursuer_slot(std::size_t) { return -1; }
+  static std::span<const Point> pursuers() { return {}; }
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const { return cell_center(*layout_, cell_); }
@@ -62,6 +78,9 @@ class BulletMotion {
   void set_physics(const PhysicsSettings&) {}
   static int velocity_classes(const PhysicsSettings&) { return 1; }
   int velocity_class() const { return 0; }
+  static std::span<const DebrisPose> debris() { return {}; }
+  static int pursuer_slot(std::size_t) { return -1; }
+  static std::span<const Point> pursuers() { return {}; }
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const;
@@ -92,6 +111,14 @@ class ForceMotion {
   }
   /// 0 still, 1 + the action whose direction the velocity is closest to (east, west, north, south).
   int velocity_class() const;
+  std::span<const DebrisPose> debris() const { return debris_; }
+  /// The index of item `item` among the pursuers (docs/worlds.md, "Pursuing enemies"), or -1.
+  int pursuer_slot(std::size_t item) const { return slot_.empty() ? -1 : slot_[item]; }
+  /// Where the pursuers are, by slot.
+  std::span<const Point> pursuers() const { return chase_; }
+  /// Puts the agent at rest at `cell`; at step 0 (an episode's beginning) also lays each debris
+  /// body at rest at its cell's centre, leaving out any whose cell is outside the grid, solid or
+  /// `cell` itself.
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
   Point agent_position() const { return {disc_.position().x, disc_.position().y}; }
@@ -102,6 +129,11 @@ class ForceMotion {
  private:
   // The items the agent overlaps with hazards at `time` (actions since the episode began).
   std::uint64_t overlaps(double time) const;
+  // One tick of `dt` seconds under `force` with the debris: the agent's contacts.
+  int advance_with_debris(physics::Vec2 force, double dt);
+  physics::Vec2 current_at(double y) const;
+  // Moves the pursuers `dt` seconds towards the agent or their posts at `time` (actions).
+  void pursue(double time, double dt);
 
   PhysicsSettings settings_;
   const Layout* layout_ = nullptr;
@@ -110,6 +142,12 @@ class ForceMotion {
   std::vector<Point> centres_;  // per item, its cell's centre (moving items: unused)
   std::vector<int> moving_;     // indices of moving items
   int cell_ = 0;
+  physics::PlanarSystem system_;         // with debris: the agent (body 0) and the debris lying now
+  std::vector<physics::Vec2> currents_;  // scratch: the current at each body of system_
+  std::vector<DebrisPose> debris_;       // the debris of system_ (bodies 1..), where they are
+  std::vector<int> slot_;                // per item, its index in chase_, or -1 (empty: no pursuit)
+  std::vector<int> pursuer_items_;       // per slot, the item
+  std::vector<Point> chase_;             // per slot, where the pursuer is
 };
 
 }  // namespace rpb

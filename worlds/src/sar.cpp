@@ -70,6 +70,12 @@ const WorldDefinition& sar_world() {
       .random_start = true,
       .paper_phi = 0.25,
       .paper_programme = true,
+      // Rolling debris (--debris on, docs/worlds.md "Rolling debris"): one beside the canonical
+      // start, in the way west, and two on routes to the victims; heavier than the agent, rolling
+      // with half its friction.
+      .debris = {{.row = 4, .col = 3, .radius = 0.45, .mass = 2.0, .friction = 2.0},
+                 {.row = 2, .col = 2, .radius = 0.45, .mass = 2.0, .friction = 2.0},
+                 {.row = 6, .col = 7, .radius = 0.45, .mass = 2.0, .friction = 2.0}},
   });
   return definition;
 }

@@ -85,6 +85,20 @@ void check_options(const WorldOptions& o) {
     if (d.parameter == DriftParameter::kThruster && (d.thruster < 0 || d.thruster >= kActionCount))
       throw std::invalid_argument("a drifting thruster is 0 (east) to 3 (south)");
   }
+  if ((o.debris || !p.force.debris.empty()) &&
+      (p.dynamics != Dynamics::kForce || o.backend == Backend::kGrid))
+    throw std::invalid_argument("rolling debris needs the force dynamics (--dynamics force)");
+  for (const Debris& d : p.force.debris)
+    if (!(d.radius > 0 && d.radius < 0.5) || !(d.mass > 0 && std::isfinite(d.mass)) ||
+        !(d.friction >= 0 && std::isfinite(d.friction)))
+      throw std::invalid_argument(
+          "a debris body needs a radius in (0, 0.5) m, a finite mass > 0 and friction >= 0");
+  const Pursuit& chase = p.force.pursuit;
+  if ((o.pursuit || chase.zone != 0) && (p.dynamics != Dynamics::kForce || o.backend == Backend::kGrid))
+    throw std::invalid_argument("pursuing enemies need the force dynamics (--dynamics force)");
+  if (chase.zone != 0 &&
+      !(chase.zone > 0 && std::isfinite(chase.zone) && chase.speed > 0 && std::isfinite(chase.speed)))
+    throw std::invalid_argument("a pursuit needs a finite zone >= 0 m and a finite speed > 0 m/s");
   if (p.dynamics != Dynamics::kForce) return;
   if (o.backend == Backend::kGrid) throw std::invalid_argument("force dynamics needs the bullet backend");
   const ForceSettings& f = p.force;
@@ -113,7 +127,22 @@ std::unique_ptr<World> make_world(const WorldOptions& options) {
     throw std::invalid_argument(fmt::format("the map is for world '{}', not '{}'", layout.world, name));
   if (const std::string problem = layout_problem(layout); !problem.empty())
     throw std::invalid_argument(fmt::format("invalid layout: {}", problem));
-  auto world = definition.make(options, std::move(layout));
+  WorldOptions built = options;
+  if (options.debris) {
+    if (definition.debris.empty())
+      throw std::invalid_argument(fmt::format("world '{}' has no rolling debris", name));
+    built.physics.force.debris = definition.debris;
+  }
+  if (options.pursuit) {
+    if (!(definition.pursuit.zone > 0))
+      throw std::invalid_argument(fmt::format("world '{}' has no pursuing enemies", name));
+    built.physics.force.pursuit = definition.pursuit;
+  }
+  for (const Debris& d : built.physics.force.debris)
+    if (d.row < 0 || d.row >= layout.rows || d.col < 0 || d.col >= layout.cols)
+      throw std::invalid_argument(fmt::format("debris at row {}, column {} lies outside the {} x {} map",
+                                              d.row, d.col, layout.rows, layout.cols));
+  auto world = definition.make(built, std::move(layout));
   if (const int states = world->spec().state_count; states > kMaxStates)
     throw std::invalid_argument(
         fmt::format("the layout has {} states; a world has at most {}", states, kMaxStates));

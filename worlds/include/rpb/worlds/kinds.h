@@ -26,7 +26,8 @@ enum class BodyKind : std::uint8_t {
   kGem,
   kEnemy,
   kHome,
-  kAgent
+  kAgent,
+  kDebris,  ///< A rolling debris body of the force dynamics (sized by the snapshot).
 };
 
 /// The state of a body that changes during an episode.

@@ -55,6 +55,10 @@ struct WorldDefinition {
   double paper_phi = 0.15;                    ///< The paper's RPB threshold for the world (Euclidean units).
   bool paper_programme = false;               ///< One of the paper's three tasks (`--world all`).
   std::vector<std::vector<double>> schedule;  ///< The default preference schedule (`--prefs paper`).
+  /// Its rolling debris, rolled by the force dynamics with `--debris on` (docs/worlds.md).
+  std::vector<Debris> debris;
+  /// Its pursuing items, let loose by the force dynamics with `--pursuit on` (zone 0: none).
+  Pursuit pursuit;
   /// Builds a world on a backend from a checked layout.
   std::function<std::unique_ptr<World>(const WorldOptions&, Layout)> make;
   /// The world's rules as the exact planner sees them, on a layout (planning_model.h).

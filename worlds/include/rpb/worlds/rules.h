@@ -24,10 +24,11 @@ struct Move {
   int from = 0;               ///< Cell at the start of the action.
   int cell = 0;               ///< Cell at the end of the action.
   std::uint64_t touched = 0;  ///< Bit i set when item i was touched (see docs/worlds.md).
-  /// Force dynamics: the agent moves freely, and a move is blocked when it hit a wall or an
-  /// obstacle (`collided`); otherwise a move is blocked when it ends in the cell it began in.
+  /// Force dynamics: the agent moves freely, and a move is blocked when it hit a wall, an
+  /// obstacle or rolling debris (`collided`); otherwise a move is blocked when it ends in the
+  /// cell it began in.
   bool free = false;
-  bool collided = false;  ///< Force dynamics: the agent hit a wall or an obstacle during the action.
+  bool collided = false;  ///< Force dynamics: the agent hit a wall, an obstacle or debris during the action.
   bool blocked() const { return free ? collided : cell == from; }
 };
 

@@ -149,6 +149,30 @@ std::optional<Dynamics> parse_dynamics(std::string_view name);
 /// The name of a dynamics.
 std::string_view dynamics_name(Dynamics dynamics);
 
+/// A rolling debris body of the force dynamics (docs/worlds.md, "Rolling debris"): a disc that
+/// lies at rest at the centre of its cell when each episode begins, that the agent pushes, that
+/// rolls and slows by floor friction, bounces off walls, obstacles and other debris, and that
+/// blocks the space it lies in.
+struct Debris {
+  int row = 0;            ///< Its cell when an episode begins: row from the top.
+  int col = 0;            ///< Column from the left.
+  double radius = 0.45;   ///< Metres, in (0, 0.5).
+  double mass = 2.0;      ///< Kilograms (> 0).
+  double friction = 2.0;  ///< Its floor friction rate, 1/s: friction force = -mass * friction * velocity.
+  bool operator==(const Debris&) const = default;
+};
+
+/// Items that pursue the agent inside their zone, in the force dynamics (docs/worlds.md,
+/// "Pursuing enemies"): while the agent's centre is within `zone` of the item's post (where its
+/// patrol or its cell puts it), the item moves straight towards the agent's centre at `speed`;
+/// otherwise straight back towards its post at the same speed.
+struct Pursuit {
+  ItemKind kind = ItemKind::kEnemy;  ///< The kind of item that pursues.
+  double zone = 0.0;                 ///< Metres from its post; 0: no pursuit.
+  double speed = 0.0;                ///< m/s (> 0 where zone > 0).
+  bool operator==(const Pursuit&) const = default;
+};
+
 /// The force dynamics' parameters (docs/worlds.md, "Force dynamics", gives each default's reason).
 struct ForceSettings {
   double thrust = 16.0;   ///< Thrust of an action, newtons (16 N on 1 kg: 1 cell per action at full speed).
@@ -163,6 +187,10 @@ struct ForceSettings {
   double current_per_depth = 0.0;
   /// Per action (east, west, north, south), the factor its thruster's thrust is multiplied by.
   std::array<double, 4> thruster = {1.0, 1.0, 1.0, 1.0};
+  /// The rolling debris (none by default; WorldOptions::debris takes the world's own).
+  std::vector<Debris> debris;
+  /// Pursuing items (none by default; WorldOptions::pursuit takes the world's own).
+  Pursuit pursuit;
 };
 
 /// Physical parameters of the Bullet backend (docs/worlds.md explains each choice).
@@ -230,6 +258,12 @@ struct WorldOptions {
   Relocation relocation;                         ///< Non-stationary relocation; off by default.
   PhysicsSettings physics;                       ///< Used by the Bullet backend.
   std::vector<Drift> drift;                      ///< Physical drift (force dynamics); none by default.
+  /// Roll the world's own debris (WorldDefinition::debris, registry.h) in the force dynamics; off
+  /// by default. physics.force.debris holds them once the world is built.
+  bool debris = false;
+  /// Let the world's own pursuers (WorldDefinition::pursuit, registry.h) pursue the agent in the
+  /// force dynamics; off by default. physics.force.pursuit holds them once the world is built.
+  bool pursuit = false;
 };
 
 /// The names of the registered worlds, in the order `rpb worlds` lists them.
