@@ -77,6 +77,8 @@ add_test(NAME experiment_shards
 # The quick scale of the whole programme (three worlds, Bullet) and its figures.
 add_test(NAME experiment_quick COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/quick_check.sh $<TARGET_FILE:rpb>)
 set_tests_properties(experiment_quick PROPERTIES TIMEOUT 900)
+# The paired statistics of the physical-drift comparison, against hand-computed p-values.
+add_test(NAME physical_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/physical_stats_test.sh ${PROJECT_SOURCE_DIR})
 
 # The installed package from projects of their own (tests/consumer/): each test installs this
 # build into a temporary prefix and builds and runs a consumer against it. The worlds consumer
@@ -99,14 +101,14 @@ endif()
 if(RPB_BUILD_PYTHON)
   set(RPB_GYMNASIUM_PATH ${PROJECT_SOURCE_DIR}/../shared/peers/python CACHE PATH
       "A folder holding Gymnasium's source, for the Python tests only")
-  foreach(suite env vector learn render gymnasium)
+  foreach(suite env vector learn render gymnasium docs)
     add_test(NAME python_${suite}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
     set_tests_properties(python_${suite} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RPB_EXE=$<TARGET_FILE:rpb>;RPB_GYMNASIUM_PATH=${RPB_GYMNASIUM_PATH};PYTHONDONTWRITEBYTECODE=1"
       TIMEOUT 900)
   endforeach()
-  set_tests_properties(python_render python_gymnasium PROPERTIES LABELS osmesa)
+  set_tests_properties(python_render python_gymnasium python_docs PROPERTIES LABELS osmesa)
   add_test(NAME python_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.sh ${PROJECT_BINARY_DIR}
                                        ${Python_EXECUTABLE})
   set_tests_properties(python_install PROPERTIES LABELS osmesa)

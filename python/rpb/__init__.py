@@ -61,8 +61,9 @@ class EnvSpec:
 def make(world: str, **options) -> WorldEnv:
     """One world with MO-Gymnasium's API; ``options`` are the command line's world options
     (backend, map, nonstationary, relocate_every, relocate_fraction, random_layout, fixed_start,
-    state, ticks_per_action) and render_mode, width, height. Raises ValueError with the command
-    line's message for a bad world, backend, map or option."""
+    state, ticks_per_action, the dynamics and their settings, scenario: see ``env.world_args``)
+    and render_mode, width, height. Raises ValueError with the command line's message for a bad
+    world, backend, map, scenario or option."""
     env = WorldEnv(world, **options)
     kwargs = {"world": env.world.name, **options}
     if _gymnasium is not None:

@@ -17,6 +17,8 @@ same seed and the same actions give the same trajectory, on either backend.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from . import _rpb
@@ -27,7 +29,7 @@ try:
 except ImportError:  # pragma: no cover - exercised by the no-Gymnasium test
     _gymnasium = None
 
-__all__ = ["WorldEnv", "world_args", "RENDER_MODES"]
+__all__ = ["WorldEnv", "world_args", "scenario_seed", "RENDER_MODES"]
 
 #: The render modes an environment supports.
 RENDER_MODES = ("rgb_array",)
@@ -35,7 +37,7 @@ RENDER_MODES = ("rgb_array",)
 _SEED_LIMIT = 2**64
 
 
-def world_args(world: str | None = None, **options) -> _rpb.WorldArgs:
+def world_args(world: str | None = None, scenario=None, **options) -> _rpb.WorldArgs:
     """The C++ world arguments for ``world`` and the command line's world options, by name.
 
     Every option of ``rpb simulate``'s world options is a keyword, with ``-`` written ``_``:
@@ -43,18 +45,32 @@ def world_args(world: str | None = None, **options) -> _rpb.WorldArgs:
     ``random_layout``, ``fixed_start``, ``state``, ``ticks_per_action``, and the dynamics:
     ``dynamics`` ("servo" or "force"), ``action_seconds``, ``mass``, ``thrust``, ``friction``,
     ``restitution``, ``direction_noise``, ``magnitude_noise``, ``still_speed``, ``current``,
-    ``velocity_state`` ("on" or "off") and ``drift`` (a list of "PARAMETER=LOW:HIGH,every=N").
+    ``velocity_state``, ``debris`` and ``pursuit`` ("on" or "off", or True or False) and ``drift``
+    (a list of "PARAMETER=LOW:HIGH,every=N"). ``scenario`` is a scenario file (docs/worlds.md,
+    "Scenario files"): its values first, then ``world`` and every option given here over them, as
+    the command line's options override the file.
     """
-    args = _rpb.WorldArgs()
+    args = _rpb.read_scenario(os.fspath(scenario))[0] if scenario is not None else _rpb.WorldArgs()
     if world is not None:
         args.world = world
     for key, value in options.items():
-        if key == "world" or not hasattr(args, key):
+        if key in ("world", "scenario", "scenario_record") or not hasattr(args, key):
             raise TypeError(f"unknown world option '{key}'")
         if value is None:
             continue
-        setattr(args, key, str(value) if key == "map" else value)
+        current = getattr(args, key)
+        if isinstance(current, str):
+            value = ("on" if value else "off") if isinstance(value, bool) else os.fspath(value) if key == "map" else value
+        try:
+            setattr(args, key, value)
+        except TypeError:
+            raise TypeError(f"world option '{key}' takes {type(current).__name__}, got {value!r}") from None
     return args
+
+
+def scenario_seed(scenario):
+    """The seed a scenario file gives (None without a file or without a seed in it)."""
+    return None if scenario is None else _rpb.read_scenario(os.fspath(scenario))[1]
 
 
 class _FallbackEnv:
@@ -111,6 +127,8 @@ class WorldEnv(_Base):
         if render_mode is not None and render_mode not in RENDER_MODES:
             raise ValueError(f"unknown render mode '{render_mode}' (expected {' or '.join(RENDER_MODES)})")
         self._world = _rpb.World(world_args(world, **options))
+        # A scenario's seed seeds the first reset that gives none (docs/python.md).
+        self._scenario_seed = scenario_seed(options.get("scenario"))
         self.render_mode = render_mode
         self._size = (int(width), int(height))
         w = self._world
@@ -130,7 +148,7 @@ class WorldEnv(_Base):
             raise ValueError(f"reset takes no options, got {sorted(options)}")
         super().reset(seed=seed)
         if seed is None and not self._seeded:
-            seed = int(self.np_random.integers(0, 2**63))
+            seed = self._scenario_seed if self._scenario_seed is not None else int(self.np_random.integers(0, 2**63))
         self._seeded = True
         obs = self._world.reset(seed)
         return obs, {"events": self._world.events}

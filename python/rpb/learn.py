@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _rpb
-from .env import world_args
+from .env import scenario_seed, world_args
 
 try:
     import pandas as _pandas
@@ -30,7 +30,8 @@ __all__ = ["run", "RunSet", "CoverageSet", "load_coverage_set", "save_coverage_s
 CoverageSet = _rpb.CoverageSet
 
 # The keywords of rpb.run that choose the world (the rest are the run set's).
-_WORLD_KEYS = frozenset(k for k in dir(_rpb.WorldArgs()) if not k.startswith("_")) - {"world"}
+_WORLD_KEYS = (frozenset(k for k in dir(_rpb.WorldArgs()) if not k.startswith("_")) - {"world", "scenario_record"}) | {
+    "scenario"}
 _RUN_KEYS = frozenset(k for k in dir(_rpb.RunArgs()) if not k.startswith("_")) - {"world", "no_quality"}
 
 
@@ -60,7 +61,8 @@ def run(world: str | None = None, *, quality: bool = True, **options) -> RunSet:
     """Runs a run set of the protocol; keywords are ``rpb run``'s options with ``-`` as ``_``.
 
     World options: backend, map, nonstationary, relocate_every, relocate_fraction, random_layout,
-    fixed_start, state, ticks_per_action. Run options: algo, config, init, runs,
+    fixed_start, state, ticks_per_action, the dynamics (as ``rpb.make``) and ``scenario`` (a scenario
+    file, whose seed is the run's unless ``seed`` is given). Run options: algo, config, init, runs,
     episodes_per_pref, prefs, phi, distance, robustness, window, eval_episodes, alpha, epsilon,
     gamma, seed, jobs (default: all cores), execution, tlo_thresholds, rfpb_regions,
     rfpb_membership, ols_weight_floor, max_offline_episodes; ``quality=False`` is --no-quality.
@@ -70,6 +72,8 @@ def run(world: str | None = None, *, quality: bool = True, **options) -> RunSet:
     args = _rpb.RunArgs()
     world_options = {k: v for k, v in options.items() if k in _WORLD_KEYS}
     args.world = world_args(world, **world_options)
+    if options.get("seed") is None and scenario_seed(options.get("scenario")) is not None:
+        options = {**options, "seed": scenario_seed(options["scenario"])}
     for key, value in options.items():
         if key in _WORLD_KEYS:
             continue

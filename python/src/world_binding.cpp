@@ -21,9 +21,11 @@
 #include "rpb/render/camera.h"
 #include "rpb/render/draw_list.h"
 #include "rpb/render/renderer.h"
+#include "rpb/worlds/input.h"
 #include "rpb/worlds/registry.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
+#include "scenario.h"
 #include "world_args.h"
 
 namespace py = pybind11;
@@ -35,6 +37,24 @@ namespace {
 std::string action_problem(std::int64_t action, int action_count) {
   if (action >= 0 && action < action_count) return {};
   return fmt::format("action {} is out of range (expected 0 to {})", action, action_count - 1);
+}
+
+// A Python action as a whole number: an int or a NumPy integer (anything with __index__); a
+// float or anything else is a one-line TypeError rather than pybind11's list of overloads.
+std::int64_t action_index(py::handle action) {
+  if (!PyIndex_Check(action.ptr()))
+    throw py::type_error(fmt::format(
+        "an action must be a whole number, got {} of type {}", excerpt(py::repr(action).cast<std::string>()),
+        py::str(py::type::handle_of(action).attr("__name__")).cast<std::string>()));
+  const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(action.ptr()));
+  if (!index) throw py::error_already_set();
+  const long long value = PyLong_AsLongLong(index.ptr());
+  if (value == -1 && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw std::invalid_argument(
+        fmt::format("action {} is out of range", excerpt(py::repr(action).cast<std::string>())));
+  }
+  return value;
 }
 
 // One world as a Gymnasium environment sees it.
@@ -56,7 +76,8 @@ class PyWorld {
   }
 
   // (state, reward, terminated, truncated, info): Gymnasium's step.
-  py::tuple step(std::int64_t action) {
+  py::tuple step(py::handle a) {
+    const std::int64_t action = action_index(a);
     if (!running_)
       throw std::invalid_argument("the episode has ended (or not begun): call reset() before step()");
     if (const std::string problem = action_problem(action, spec().action_count); !problem.empty())
@@ -149,11 +170,22 @@ class PyBatch {
     batch_.reset(seed, out);
   }
 
-  void step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions,
-            py::array_t<std::int64_t, py::array::c_style> states,
+  void step(const py::array& given, py::array_t<std::int64_t, py::array::c_style> states,
             py::array_t<double, py::array::c_style> rewards, py::array_t<bool, py::array::c_style> terminated,
             py::array_t<bool, py::array::c_style> truncated,
             py::array_t<std::uint32_t, py::array::c_style> events) {
+    // Whole numbers in one row of N: a float array would be truncated and a (2, 2) array read
+    // as four actions, so both are refused in one line.
+    const char kind = given.dtype().kind();
+    if (kind != 'i' && kind != 'u')
+      throw py::type_error(fmt::format("actions must be whole numbers (an integer array), got dtype {}",
+                                       py::str(given.dtype()).cast<std::string>()));
+    if (given.ndim() != 1 || given.shape(0) != batch_.size())
+      throw std::invalid_argument(fmt::format("expected {} actions in one row, got an array of shape {}",
+                                              batch_.size(),
+                                              py::str(py::tuple(given.attr("shape"))).cast<std::string>()));
+    const auto actions = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(given);
+    if (!actions) throw py::error_already_set();
     const BatchOutput out = output(states, rewards, terminated, truncated, events);
     const std::span<const std::int64_t> a(actions.data(), static_cast<std::size_t>(actions.size()));
     py::gil_scoped_release release;
@@ -231,6 +263,15 @@ void bind_worlds(py::module_& m) {
                     py::arg("default_gamma") = d.default_gamma);
   });
   m.def("derive_seed", &derive_seed, py::arg("base"), py::arg("index"));
+  m.def(
+      "read_scenario",
+      [](const std::string& path) {
+        app::Scenario s = app::read_scenario(path);
+        s.world.scenario = path;
+        s.world.scenario_record = app::scenario_record(s);
+        return py::make_tuple(s.world, s.seed ? py::object(py::int_(*s.seed)) : py::object(py::none()));
+      },
+      py::arg("path"), "A scenario file's world arguments and seed (None without one); ValueError FILE:LINE");
   py::class_<Rng>(m, "Rng", "The project's generator (rpb/worlds/rng.h), for reproducing its streams")
       .def(py::init<std::uint64_t>(), py::arg("seed"))
       .def("below", &Rng::below, py::arg("n"))

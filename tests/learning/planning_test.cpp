@@ -120,7 +120,9 @@ TEST(ExactParetoFront, HoldsTheConvexCoverageSetAndNoDominatedPoint) {
     const auto front = exact_pareto_front(l, 0.99);
     for (const auto& a : front) {
       for (const auto& b : front) {
-        if (&a != &b) EXPECT_FALSE((a.array() >= b.array()).all()) << name;
+        if (&a != &b) {
+          EXPECT_FALSE((a.array() >= b.array()).all()) << name;
+        }
       }
     }
     for (const CcsPoint& c : exact_ccs(l, 0.99)) {

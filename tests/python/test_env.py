@@ -249,3 +249,61 @@ def test_force_dynamics_from_python_replays_and_reports_its_physics_errors():
         rpb.make("dst", dynamics="force", backend="grid")
     with pytest.raises(ValueError, match="unknown dynamics 'jet'"):
         rpb.make("dst", dynamics="jet")
+
+
+def test_a_scenario_file_gives_the_world_and_its_seed_and_keywords_override_it(rpb_exe, tmp_path):
+    scenario = tmp_path / "s.json"
+    scenario.write_text('{"world": "dst", "backend": "bullet", "dynamics": "force",\n'
+                        ' "physics": {"friction": 3.0}, "seed": 7}\n')
+    actions = [EAST, SOUTH, SOUTH, EAST, SOUTH, WEST, SOUTH]
+
+    def trajectory(env, seed=None):
+        obs, _ = env.reset(seed=seed)
+        out = [obs]
+        for action in actions:
+            obs, reward, terminated, truncated, _ = env.step(action)
+            out.append((obs, tuple(reward), terminated, truncated))
+            if terminated or truncated:
+                break
+        return out
+
+    # The file's values and its seed (for the first reset that gives none) ...
+    from_file = rpb.make("dst", scenario=scenario)
+    assert from_file.observation_space.n == 110 * 5 and from_file.world.backend == "bullet"
+    assert trajectory(from_file) == trajectory(rpb.make("dst", backend="bullet", dynamics="force", friction=3.0), 7)
+    # ... and a keyword over the file's value, as a command-line option over it.
+    assert trajectory(rpb.make("dst", scenario=scenario, friction=5.0)) == trajectory(
+        rpb.make("dst", backend="bullet", dynamics="force", friction=5.0), 7)
+    # A run takes the file's seed unless it is given one.
+    short = dict(algo="sql", runs=1, episodes_per_pref=3, jobs=1, quality=False)
+    assert rpb.run("dst", scenario=scenario, **short).summary["seeds"] == rpb.run(
+        "dst", backend="bullet", dynamics="force", friction=3.0, seed=7, **short).summary["seeds"]
+    # A bad file: the command line's one line, FILE:LINE.
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"world": "dst",\n "thrusters": 3}\n')
+    with pytest.raises(ValueError) as e:
+        rpb.make("dst", scenario=bad)
+    assert str(e.value) == cli_error(rpb_exe, "simulate", "--scenario", str(bad)) and ":2:" in str(e.value)
+
+
+def test_wrong_types_are_one_line_errors():
+    env = rpb.make("dst", backend="grid")
+    env.reset(seed=0)
+    for action in (1.5, "east", None):
+        with pytest.raises(TypeError) as e:
+            env.step(action)
+        assert "an action must be a whole number" in str(e.value) and "\n" not in str(e.value)
+    assert env.step(np.int64(3))[2]  # a NumPy integer is a whole number: south to the first treasure
+    with pytest.raises(TypeError) as e:
+        rpb.make("sar", dynamics="force", debris=3)
+    assert str(e.value) == "world option 'debris' takes str, got 3"
+    rpb.make("sar", backend="bullet", dynamics="force", debris=True).reset(seed=1)
+    venv = rpb.vector.make("dst", 4, backend="grid", seed=0)
+    venv.reset()
+    with pytest.raises(TypeError) as e:
+        venv.step(np.array([0.5, 1, 2, 3]))
+    assert "integer array" in str(e.value) and "\n" not in str(e.value)
+    with pytest.raises(ValueError) as e:
+        venv.step(np.zeros((2, 2), dtype=np.int64))
+    assert "expected 4 actions in one row" in str(e.value)
+    venv.step(np.array([0, 1, 2, 3], dtype=np.int32))

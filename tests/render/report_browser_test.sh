@@ -65,19 +65,29 @@ window.addEventListener('load', () => {
 </script>"""
 open(sys.argv[2], "w").write(page.replace("<head>", "<head>" + probe, 1))
 PY
-timeout 120 chromium --headless=new --no-sandbox --disable-gpu --mute-audio --virtual-time-budget=30000 \
-  --enable-logging=stderr --v=0 --dump-dom "file://$dir/exp/report/check.html" >"$dir/dom" 2>"$dir/log" || true
-check=$(grep -o "data-check=\"[^\"]*\"" "$dir/dom" | head -1 | sed 's/^data-check="//; s/"$//; s/&quot;/"/g; s/&amp;/\&/g')
-[ -n "$check" ] || fail "the page's check did not run: $(tail -3 "$dir/log")"
-echo "check: $check"
-python3 - "$check" <<'PY' || exit 1
+# The page's verdict comes after its videos load or after 20 s of Chromium's virtual time,
+# which runs ahead of the media decoder on a loaded machine: a video still loading then (readyState
+# below 2) is looked at again in a fresh browser, up to three times in all, so a video that never
+# loads fails on the third; a broken image or a page error fails at once.
+for attempt in 1 2 3; do
+  timeout 120 chromium --headless=new --no-sandbox --disable-gpu --mute-audio --virtual-time-budget=30000 \
+    --enable-logging=stderr --v=0 --dump-dom "file://$dir/exp/report/check.html" >"$dir/dom" 2>"$dir/log" || true
+  check=$(grep -o "data-check=\"[^\"]*\"" "$dir/dom" | head -1 | sed 's/^data-check="//; s/"$//; s/&quot;/"/g; s/&amp;/\&/g')
+  [ -n "$check" ] || fail "the page's check did not run: $(tail -3 "$dir/log")"
+  echo "check ($attempt): $check"
+  verdict=0
+  python3 - "$check" <<'PY' || verdict=$?
 import json, sys
 c = json.loads(sys.argv[1])
 ok = c["images"] >= 5 and c["videos"] == 2 and not c["badImg"] and not c["badVid"] and not c["errors"]
+still_loading = not c["badImg"] and not c["errors"] and all(v.endswith((":0", ":1")) for v in c["badVid"])
 if not ok:
     print("FAIL:", c)
-sys.exit(0 if ok else 1)
+sys.exit(0 if ok else (2 if still_loading else 1))
 PY
+  [ "$verdict" -eq 0 ] && break
+  [ "$verdict" -eq 2 ] && [ "$attempt" -lt 3 ] || exit 1
+done
 # Console errors the page's own hooks cannot see (a failed resource load, a script error).
 if grep -E 'CONSOLE.*(Uncaught|Error|Failed)' "$dir/log"; then fail "console errors"; fi
 echo "ok"

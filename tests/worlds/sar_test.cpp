@@ -129,22 +129,23 @@ TEST_P(SearchAndRescue, RescuingEveryVictimEndsTheEpisode) {
 }
 
 // The grid backend keeps short patrol cycles as a table and computes long ones at each move
-// (docs/worlds.md, "Speed"): both must put the fire where its path and period say. A fire on a
-// top row patrols from column 1 one cell every `period` actions; the agent steps east twice (to
-// column 2) and then bumps north, staying there. Column 2 is the path's second cell, so the fire
-// is there at steps t with floor(t / period) = 1 modulo the cycle 2 (cells - 1), or the
-// cycle minus 1 (on its way back): listed by hand below.
+// (docs/worlds.md, "Speed"): both must put the fire where its path and period say. A fire on the
+// top row patrols from column 1 one cell every `period` actions, back and forth; the agent steps
+// east to column `wait` and then bumps north, staying there, while the steps at which the fire is
+// in that column are listed by hand. Waiting at the path's far end (seen once per cycle) catches a
+// table of the wrong length; waiting at its second cell checks a cycle beyond the table.
 TEST(SarWorld, PatrollingFireIsWherePathAndPeriodSayForShortAndLongCycles) {
   struct Case {
     int cells;                  // path length (columns 1 .. cells)
     int period;                 // actions per cell
-    std::vector<int> on_agent;  // steps 3 .. 24 at which the fire is in column 2
+    int wait;                   // the column the agent waits in
+    std::vector<int> on_agent;  // steps wait + 1 .. 24 at which the fire is in that column
   };
   const std::vector<Case> cases = {
-      // cycle 2 x 2 x 3 = 12 actions (a table): in column 2 at [3, 6), [9, 12), [15, 18), [21, 24).
-      {.cells = 3, .period = 3, .on_agent = {3, 4, 5, 9, 10, 11, 15, 16, 17, 21, 22, 23}},
-      // cycle 2 x 44 x 12 = 1056 actions (beyond the table): in column 2 at [12, 24).
-      {.cells = 45, .period = 12, .on_agent = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23}},
+      // cycle 2 x 2 x 3 = 12 actions (a table): column 3, the far end, at [6, 9) and [18, 21).
+      {.cells = 3, .period = 3, .wait = 3, .on_agent = {6, 7, 8, 18, 19, 20}},
+      // cycle 2 x 44 x 12 = 1056 actions (beyond the table): column 2 at [12, 24).
+      {.cells = 45, .period = 12, .wait = 2, .on_agent = {12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23}},
   };
   for (const Case& c : cases) {
     std::string path;
@@ -158,10 +159,10 @@ TEST(SarWorld, PatrollingFireIsWherePathAndPeriodSayForShortAndLongCycles) {
                              .layout = parse_map(text, "patrol.map"),
                              .fixed_start = true});
     world->reset(1);
-    EXPECT_TRUE(world->step(0).events & kEventFire)
-        << "step 1: the fire is in column 1 until its period ends";
-    EXPECT_FALSE(world->step(0).events & kEventFire) << "step 2: column 2, the fire still in column 1";
-    for (int t = 3; t <= 24; ++t) {
+    // On the way: the fire is in column 1 at step 1 (so is the agent), a column behind it after.
+    for (int t = 1; t <= c.wait; ++t)
+      EXPECT_EQ((world->step(0).events & kEventFire) != 0, t == 1) << "period " << c.period << " step " << t;
+    for (int t = c.wait + 1; t <= 24; ++t) {
       const bool expected = std::find(c.on_agent.begin(), c.on_agent.end(), t) != c.on_agent.end();
       EXPECT_EQ((world->step(2).events & kEventFire) != 0, expected)
           << "period " << c.period << " step " << t;
