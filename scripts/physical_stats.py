@@ -23,6 +23,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot import holm, paired_test  # noqa: E402
 
 
+def fmt_p(p):
+    """Four decimals, or two significant digits below 0.0001."""
+    return f"{p:.4f}" if p >= 1e-4 else f"{p:.1e}"
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("runs_csv")
@@ -66,7 +71,7 @@ def main():
         for (alg, y, pval, r, diff), ph in zip(tests, adjusted):
             lower = diff < 0
             print(f"| {w} | {alg} | {np.mean(y):.2f} ± {np.std(y, ddof=1):.2f} | {'yes' if lower else 'no'} "
-                  f"| {diff:+.2f} | {r:+.2f} | {pval:.4f} | {ph:.4f} |")
+                  f"| {diff:+.2f} | {r:+.2f} | {fmt_p(pval)} | {fmt_p(ph)} |")
             if ph < a.alpha:
                 (better if lower else worse).append(alg)
         verdicts.append(f"- {w} ({len(xs)} paired runs): RPB significantly lower than "
