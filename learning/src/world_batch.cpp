@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <stdexcept>
 
 namespace rpb {
@@ -23,7 +24,7 @@ constexpr int kCacheLine = 64;
 
 void prefetch_lines(const void* object) {
   const auto* p = static_cast<const char*>(object);
-  for (int line = 0; line < kPrefetchLines; ++line) __builtin_prefetch(p + line * kCacheLine);
+  for (std::ptrdiff_t line = 0; line < kPrefetchLines; ++line) __builtin_prefetch(p + line * kCacheLine);
 }
 
 }  // namespace

@@ -413,6 +413,7 @@ VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vect
   // (docs/rendering.md, "Speed").
   const int threads = std::clamp(vs.render_threads, 1, kMaxRenderThreads);
   std::vector<std::unique_ptr<RenderWorker>> workers;
+  workers.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) workers.push_back(std::make_unique<RenderWorker>(films, panel_width, vs));
   VideoWriter writer(vs.out, panel_width * n, vs.height, vs.fps);
 
@@ -430,6 +431,7 @@ VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vect
     for (auto& q : rendered) q.stop();
   };
   std::vector<std::thread> renderers;
+  renderers.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t)
     renderers.emplace_back([&, t] {
       const auto k = static_cast<std::size_t>(t);
@@ -467,7 +469,8 @@ VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vect
 
   int index = 0;
   auto push = [&](Frame<PanelJob> frame) {
-    to_render[static_cast<std::size_t>(frame.index % threads)].push(std::move(frame));
+    const auto thread = static_cast<std::size_t>(frame.index % threads);
+    to_render[thread].push(std::move(frame));
   };
   std::vector<std::vector<Vector>> returns(films.size());
   try {

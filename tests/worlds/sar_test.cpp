@@ -150,7 +150,7 @@ TEST(SarWorld, PatrollingFireIsWherePathAndPeriodSayForShortAndLongCycles) {
   for (const Case& c : cases) {
     std::string path;
     for (int col = 1; col <= c.cells; ++col) path += (col > 1 ? ";" : "") + fmt::format("0,{}", col);
-    const auto width = static_cast<std::size_t>(c.cells + 2);  // S, the path, one more cell
+    const auto width = static_cast<std::size_t>(c.cells) + 2;  // S, the path, one more cell
     const std::string text =
         fmt::format("world sar\nmap\nSF{}\n{}V\nend\nat 0 1 path={} period={}\n", std::string(width - 2, '.'),
                     std::string(width - 1, '.'), path, c.period);
