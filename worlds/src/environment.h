@@ -6,6 +6,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -158,50 +159,52 @@ class Environment final : public World {
     return result;
   }
 
+  // Where `fraction` of the last observed action falls among its samples: the first sample i at
+  // or after it (from 1) and the fraction t of the way from sample i - 1 to i; nullopt after the
+  // last sample (or with none).
+  std::optional<std::pair<std::size_t, double>> sample_at(double fraction) const {
+    for (std::size_t i = 1; i < samples_.size(); ++i) {
+      const double f0 = samples_[i - 1].first, f1 = samples_[i].first;
+      if (fraction <= f1) return std::pair{i, f1 > f0 ? (fraction - f0) / (f1 - f0) : 1.0};
+    }
+    return std::nullopt;
+  }
+
+  static Point lerp(Point a, Point b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}; }
+
   // The agent's centre at `fraction` of the last observed action.
   Point agent_at(double fraction) const {
-    for (std::size_t i = 1; i < samples_.size(); ++i) {
-      if (fraction <= samples_[i].first) {
-        const auto& [f0, p0] = samples_[i - 1];
-        const auto& [f1, p1] = samples_[i];
-        const double t = f1 > f0 ? (fraction - f0) / (f1 - f0) : 1.0;
-        return {p0.x + (p1.x - p0.x) * t, p0.y + (p1.y - p0.y) * t};
-      }
-    }
-    return samples_.back().second;
+    const auto at = sample_at(fraction);
+    if (!at) return samples_.back().second;
+    return lerp(samples_[at->first - 1].second, samples_[at->first].second, at->second);
   }
 
-  // The debris at `fraction` of the last observed action, interpolated as agent_at does.
+  // The debris at `fraction` of the last observed action, interpolated as the agent is.
   std::vector<DebrisPose> debris_at(double fraction) const {
-    for (std::size_t i = 1; i < samples_.size() && i < debris_samples_.size(); ++i) {
-      const double f0 = samples_[i - 1].first, f1 = samples_[i].first;
-      if (fraction > f1) continue;
-      const double t = f1 > f0 ? (fraction - f0) / (f1 - f0) : 1.0;
-      std::vector<DebrisPose> out = debris_samples_[i];
-      const std::vector<DebrisPose>& before = debris_samples_[i - 1];
-      for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
-        out[d].at = {before[d].at.x + (out[d].at.x - before[d].at.x) * t,
-                     before[d].at.y + (out[d].at.y - before[d].at.y) * t};
-      return out;
+    const auto at = sample_at(fraction);
+    if (!at || at->first >= debris_samples_.size()) {
+      const auto now = motion_.debris();
+      return {now.begin(), now.end()};
     }
-    const auto now = motion_.debris();
-    return {now.begin(), now.end()};
+    std::vector<DebrisPose> out = debris_samples_[at->first];
+    const std::vector<DebrisPose>& before = debris_samples_[at->first - 1];
+    for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
+      out[d].at = lerp(before[d].at, out[d].at, at->second);
+    return out;
   }
 
-  // The pursuers at `fraction` of the last observed action, interpolated as agent_at does.
+  // The pursuers at `fraction` of the last observed action, interpolated as the agent is.
   std::vector<Point> pursuers_at(double fraction) const {
-    for (std::size_t i = 1; i < samples_.size() && i < pursuer_samples_.size(); ++i) {
-      const double f0 = samples_[i - 1].first, f1 = samples_[i].first;
-      if (fraction > f1) continue;
-      const double t = f1 > f0 ? (fraction - f0) / (f1 - f0) : 1.0;
-      std::vector<Point> out = pursuer_samples_[i];
-      const std::vector<Point>& before = pursuer_samples_[i - 1];
-      for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
-        out[d] = {before[d].x + (out[d].x - before[d].x) * t, before[d].y + (out[d].y - before[d].y) * t};
-      return out;
+    const auto at = sample_at(fraction);
+    if (!at || at->first >= pursuer_samples_.size()) {
+      const auto now = motion_.pursuers();
+      return {now.begin(), now.end()};
     }
-    const auto now = motion_.pursuers();
-    return {now.begin(), now.end()};
+    std::vector<Point> out = pursuer_samples_[at->first];
+    const std::vector<Point>& before = pursuer_samples_[at->first - 1];
+    for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
+      out[d] = lerp(before[d], out[d], at->second);
+    return out;
   }
 
   // The scene with hazards at `time` (actions since the episode began), the agent at `agent`,
