@@ -29,7 +29,7 @@ try:
 except ImportError:  # pragma: no cover - exercised by the no-Gymnasium test
     _gymnasium = None
 
-__all__ = ["WorldEnv", "world_args", "scenario_seed", "RENDER_MODES"]
+__all__ = ["WorldEnv", "world_args", "world_args_and_seed", "RENDER_MODES"]
 
 #: The render modes an environment supports.
 RENDER_MODES = ("rgb_array",)
@@ -38,7 +38,13 @@ _SEED_LIMIT = 2**64
 
 
 def world_args(world: str | None = None, scenario=None, **options) -> _rpb.WorldArgs:
-    """The C++ world arguments for ``world`` and the command line's world options, by name.
+    """The C++ world arguments (see ``world_args_and_seed``, whose seed this drops)."""
+    return world_args_and_seed(world, scenario, **options)[0]
+
+
+def world_args_and_seed(world: str | None = None, scenario=None, **options):
+    """The C++ world arguments for ``world`` and the command line's world options, by name, and
+    the scenario file's seed (None without a file or a seed in it).
 
     Every option of ``rpb simulate``'s world options is a keyword, with ``-`` written ``_``:
     ``backend``, ``map``, ``nonstationary``, ``relocate_every``, ``relocate_fraction``,
@@ -50,7 +56,7 @@ def world_args(world: str | None = None, scenario=None, **options) -> _rpb.World
     "Scenario files"): its values first, then ``world`` and every option given here over them, as
     the command line's options override the file.
     """
-    args = _rpb.read_scenario(os.fspath(scenario))[0] if scenario is not None else _rpb.WorldArgs()
+    args, seed = _rpb.read_scenario(os.fspath(scenario)) if scenario is not None else (_rpb.WorldArgs(), None)
     if world is not None:
         args.world = world
     for key, value in options.items():
@@ -65,12 +71,7 @@ def world_args(world: str | None = None, scenario=None, **options) -> _rpb.World
             setattr(args, key, value)
         except TypeError:
             raise TypeError(f"world option '{key}' takes {type(current).__name__}, got {value!r}") from None
-    return args
-
-
-def scenario_seed(scenario):
-    """The seed a scenario file gives (None without a file or without a seed in it)."""
-    return None if scenario is None else _rpb.read_scenario(os.fspath(scenario))[1]
+    return args, seed
 
 
 class _FallbackEnv:
@@ -126,9 +127,9 @@ class WorldEnv(_Base):
                  **options):
         if render_mode is not None and render_mode not in RENDER_MODES:
             raise ValueError(f"unknown render mode '{render_mode}' (expected {' or '.join(RENDER_MODES)})")
-        self._world = _rpb.World(world_args(world, **options))
+        args, self._scenario_seed = world_args_and_seed(world, **options)
         # A scenario's seed seeds the first reset that gives none (docs/python.md).
-        self._scenario_seed = scenario_seed(options.get("scenario"))
+        self._world = _rpb.World(args)
         self.render_mode = render_mode
         self._size = (int(width), int(height))
         w = self._world

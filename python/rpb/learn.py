@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _rpb
-from .env import scenario_seed, world_args
+from .env import world_args, world_args_and_seed
 
 try:
     import pandas as _pandas
@@ -71,9 +71,9 @@ def run(world: str | None = None, *, quality: bool = True, **options) -> RunSet:
     """
     args = _rpb.RunArgs()
     world_options = {k: v for k, v in options.items() if k in _WORLD_KEYS}
-    args.world = world_args(world, **world_options)
-    if options.get("seed") is None and scenario_seed(options.get("scenario")) is not None:
-        options = {**options, "seed": scenario_seed(options["scenario"])}
+    args.world, seed = world_args_and_seed(world, **world_options)
+    if options.get("seed") is None and seed is not None:
+        options = {**options, "seed": seed}
     for key, value in options.items():
         if key in _WORLD_KEYS:
             continue
