@@ -107,14 +107,31 @@ echo "after the merge kills: nothing ${seen[nothing]:-0}, old folder ${seen[old]
 # Two commands on one folder: an experiment caught holding its lock (stopped there with SIGSTOP,
 # so that the check does not depend on timing) makes a second experiment and a merge into that
 # folder fail at once with the "in use" line; let go, it finishes as if alone.
+stopped() {  # whether process $1 is stopped (waits up to a second for a sent SIGSTOP to land)
+  local i state
+  for i in $(seq 100); do
+    state=$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null) || return 1
+    case $state in T | t) return 0 ;; Z | X | "") return 1 ;; esac
+    sleep 0.01
+  done
+  return 1
+}
 hold() {  # starts an experiment on $1 and stops it once it holds the lock; sets $pid
-  local try
+  local try lock
+  lock="$(dirname "$1")/.$(basename "$1").rpb-lock"
   for try in $(seq 50); do
     rm -rf "$1"
     "$rpb" "${args[@]}" --out "$1" >/dev/null 2>&1 &
     pid=$!
     while kill -0 "$pid" 2>/dev/null; do
-      if [ -e "$(dirname "$1")/.$(basename "$1").rpb-lock" ] && [ -e "$1/plan.json" ]; then kill -STOP "$pid"; return 0; fi
+      if [ -e "$lock" ] && [ -e "$1/plan.json" ]; then
+        kill -STOP "$pid" 2>/dev/null
+        # The experiment may have finished between the look and the signal: only a stopped
+        # process (not a zombie) whose lock is still there counts.
+        if stopped "$pid" && [ -e "$lock" ]; then return 0; fi
+        kill -CONT "$pid" 2>/dev/null
+        break
+      fi
     done
     wait "$pid" 2>/dev/null
   done
