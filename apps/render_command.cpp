@@ -42,6 +42,7 @@ struct RenderArgs {
   double hold = 1.5;
   int samples = 4;
   bool no_shadows = false;
+  bool no_reuse = false;
   int render_threads = 1;
 };
 
@@ -197,17 +198,17 @@ int execute(const RenderArgs& a) {
   // The frames are written into a folder beside --frames and swapped in once the video is whole.
   std::optional<OutputFolder> frames;
   if (!a.frames.empty()) frames.emplace(a.frames);
-  const render::VideoResult r =
-      render::film_side_by_side(filmed, jobs,
-                                {.width = a.width,
-                                 .height = a.height,
-                                 .fps = a.fps,
-                                 .out = a.out,
-                                 .frames_dir = frames ? frames->staging() : std::string(),
-                                 .hold_seconds = a.hold,
-                                 .view = *view,
-                                 .render = {.samples = a.samples, .shadows = !a.no_shadows},
-                                 .render_threads = a.render_threads});
+  const render::VideoResult r = render::film_side_by_side(
+      filmed, jobs,
+      {.width = a.width,
+       .height = a.height,
+       .fps = a.fps,
+       .out = a.out,
+       .frames_dir = frames ? frames->staging() : std::string(),
+       .hold_seconds = a.hold,
+       .view = *view,
+       .render = {.samples = a.samples, .shadows = !a.no_shadows, .reuse = !a.no_reuse},
+       .render_threads = a.render_threads});
   if (frames) frames->commit();
   nlohmann::ordered_json record = output_record("render", a.world, options, a.seed);
   record["video"] = r.path;
@@ -280,6 +281,8 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--samples", args->samples, "Multisampling: 4 or 1 (none)")->capture_default_str();
   cmd->add_flag("--no-shadows", args->no_shadows, "Draw without the shadow map");
+  cmd->add_flag("--no-reuse", args->no_reuse,
+                "Draw every frame whole, keeping nothing from the last one (the same frames, slower)");
   cmd->add_option(
          "--render-threads", args->render_threads,
          "Threads that draw frames, each with its own contexts (the frames are the same for any count)")

@@ -66,6 +66,8 @@ gtest_discover_tests(rpb_osmesa_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS osm
 # The MP4 itself, read by ffprobe: faststart, keyframes at most 2 s apart, BT.601 yuv420p tags.
 add_test(NAME render_video_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/video_file_test.sh $<TARGET_FILE:rpb>)
 set_tests_properties(render_video_file PROPERTIES LABELS osmesa)
+add_test(NAME render_reuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/reuse_test.sh $<TARGET_FILE:rpb>)
+set_tests_properties(render_reuse PROPERTIES LABELS osmesa)
 # The experiment report opened in headless Chromium: images decode, videos play, no console error.
 add_test(NAME render_report_browser
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/report_browser_test.sh $<TARGET_FILE:rpb> ${PROJECT_SOURCE_DIR})

@@ -62,6 +62,7 @@ DrawList extract_draw_list(const Snapshot& snap) {
         for (const Part& p : look.parts) {
           list.items.push_back(part_item(p, b.kind, agent->x, agent->y, agent->z));
           list.items.back().rides_agent = true;
+          list.items.back().moving = true;
         }
       continue;
     }
@@ -77,7 +78,8 @@ DrawList extract_draw_list(const Snapshot& snap) {
                               .sz = kind->zone->sz,
                               .colour = colour(kind->zone->colour),
                               .top = colour(kind->zone->top.value_or(kind->zone->colour)),
-                              .glow = kind->zone->glow});
+                              .glow = kind->zone->glow,
+                              .moving = b.moving});
       if (kind->has_value) list.labels.push_back({fmt::format("{}", b.value), b.x, b.y, 0.9});
     }
     DrawItem item{.shape = look.shape,
@@ -89,7 +91,8 @@ DrawList extract_draw_list(const Snapshot& snap) {
                   .colour = colour(look.colour),
                   .top = colour(look.top.value_or(look.colour)),
                   .glow = look.glow,
-                  .agent = b.kind == BodyKind::kAgent};
+                  .agent = b.kind == BodyKind::kAgent,
+                  .moving = b.moving || b.kind == BodyKind::kAgent};
     if (look.sized_by_body) {
       item.sx = b.size_x, item.sy = b.size_y, item.sz = look.height > 0 ? look.height : b.size_z;
       item.z = b.kind == BodyKind::kAgent ? b.z : item.sz / 2;
@@ -97,7 +100,10 @@ DrawList extract_draw_list(const Snapshot& snap) {
       item.sx = look.sx, item.sy = look.sy, item.sz = look.sz, item.z = look.z;
     }
     list.items.push_back(item);
-    for (const Part& p : look.parts) list.items.push_back(part_item(p, b.kind, b.x, b.y, 0));
+    for (const Part& p : look.parts) {
+      list.items.push_back(part_item(p, b.kind, b.x, b.y, 0));
+      list.items.back().moving = item.moving;
+    }
   }
   return list;
 }

@@ -1,17 +1,21 @@
 // OSMesa + OpenGL 3.3 implementation of rpb::render::Renderer: the only file that includes OSMesa.
-// Each frame: a depth pass from the light into the shadow map, then the scene into a 4x
-// multisampled framebuffer (ground, solid items, see-through items back to front, the agent's
-// outline and its x-ray through occluders), resolved into OSMesa's buffer (docs/rendering.md).
+// Each frame: a depth pass from the light into the shadow map (the still casters' depth kept from
+// frame to frame, the moving ones drawn over a copy of it), then the scene into a 4x multisampled
+// framebuffer (ground, solid items, see-through items back to front, the agent's outline and its
+// x-ray through occluders), resolved into OSMesa's buffer. Round shapes are drawn with as many
+// sides as their size in pixels needs (docs/rendering.md, "Speed").
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "rpb/render/camera.h"
 #include "rpb/render/renderer.h"
@@ -22,6 +26,27 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kOutlineScale = 1.32f;  // the outline's sphere against the agent's
 constexpr float kXrayAlpha = 0.6f;      // the agent's opacity where something hides it
+
+// Round shapes are tessellated at these numbers of sides; an item takes the fewest whose outline
+// stays within kOutlineError pixels (or shadow-map texels) of the true circle at its size there.
+constexpr std::array<int, 7> kSides = {8, 12, 16, 24, 32, 48, 64};
+constexpr int kLevels = static_cast<int>(kSides.size());
+constexpr double kOutlineError = 0.5;
+constexpr float kLineWidth = 0.03f;  // the cell lines' width, metres
+
+// The level for a circle of `radius` pixels: the chord of a side of 2π/n falls short of the circle
+// by radius (1 - cos(π/n)).
+int level_for(double radius) {
+  for (int i = 0; i < kLevels; ++i)
+    if (radius * (1 - std::cos(kPi / kSides[static_cast<std::size_t>(i)])) <= kOutlineError) return i;
+  return kLevels - 1;
+}
+
+// An item's radius across its round section, metres (scaled by `scale`).
+double round_radius(const DrawItem& item, float scale) {
+  const double across = std::max(item.sx, item.sy);
+  return 0.5 * scale * (item.shape == Shape::kSphere ? std::max(across, item.sz) : across);
+}
 
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
@@ -95,7 +120,7 @@ std::vector<float> box_mesh() {
   return v;
 }
 
-std::vector<float> sphere_mesh(int slices = 20, int stacks = 12) {
+std::vector<float> sphere_mesh(int slices, int stacks) {
   std::vector<float> v;
   auto point = [&](int i, int j) {
     const double theta = kPi * j / stacks, phi = 2 * kPi * i / slices;
@@ -112,7 +137,7 @@ std::vector<float> sphere_mesh(int slices = 20, int stacks = 12) {
   return v;
 }
 
-std::vector<float> cylinder_mesh(int slices = 20) {
+std::vector<float> cylinder_mesh(int slices) {
   std::vector<float> v;
   for (int i = 0; i < slices; ++i) {
     const double a = 2 * kPi * i / slices, b = 2 * kPi * (i + 1) / slices;
@@ -132,7 +157,7 @@ std::vector<float> cylinder_mesh(int slices = 20) {
 }
 
 // A cone of unit height and base diameter, its apex up (at z = 0.5).
-std::vector<float> cone_mesh(int slices = 20) {
+std::vector<float> cone_mesh(int slices) {
   std::vector<float> v;
   for (int i = 0; i < slices; ++i) {
     const double a = 2 * kPi * i / slices, b = 2 * kPi * (i + 1) / slices, m = (a + b) / 2;
@@ -157,13 +182,17 @@ std::vector<float> ground_mesh(int rows, int cols) {
           x0, y0, 0, 0, 0, 1, x1, y1, 0, 0, 0, 1, x0, y1, 0, 0, 0, 1};
 }
 
+// The cell lines as thin strips (triangles: a clipped line may cover other pixels than the whole
+// line does, triangles do not, so a part of the frame redrawn alone matches the whole frame).
 std::vector<float> grid_lines(int rows, int cols) {
   std::vector<float> v;
-  const float z = 0.005f;
-  for (int c = 0; c <= cols; ++c)
-    v.insert(v.end(), {c - 0.5f, -0.5f, z, 0, 0, 1, c - 0.5f, rows - 0.5f, z, 0, 0, 1});
-  for (int r = 0; r <= rows; ++r)
-    v.insert(v.end(), {-0.5f, r - 0.5f, z, 0, 0, 1, cols - 0.5f, r - 0.5f, z, 0, 0, 1});
+  const float z = 0.005f, half = kLineWidth / 2;
+  auto strip = [&](float x0, float y0, float x1, float y1) {
+    v.insert(v.end(), {x0, y0, z, 0, 0, 1, x1, y0, z, 0, 0, 1, x1, y1, z, 0, 0, 1,
+                       x0, y0, z, 0, 0, 1, x1, y1, z, 0, 0, 1, x0, y1, z, 0, 0, 1});
+  };
+  for (int c = 0; c <= cols; ++c) strip(c - 0.5f - half, -0.5f - half, c - 0.5f + half, rows - 0.5f + half);
+  for (int r = 0; r <= rows; ++r) strip(-0.5f - half, r - 0.5f - half, cols - 0.5f + half, r - 0.5f + half);
   return v;
 }
 
@@ -246,6 +275,94 @@ Eigen::Matrix4f model_of(const DrawItem& item, float scale = 1.0f) {
   return model.matrix();
 }
 
+// A rectangle of the frame in window pixels (x0, y0 inclusive; x1, y1 exclusive; y up).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const PixelRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+  void add(const PixelRect& o) {
+    x0 = std::min(x0, o.x0), y0 = std::min(y0, o.y0), x1 = std::max(x1, o.x1), y1 = std::max(y1, o.y1);
+  }
+};
+
+// Where on the frame the shadow of `item` can fall: the pixels of everything between the item
+// (grown by `pad` metres) and its shadow on the ground, along the light; the whole frame when part
+// of it lies behind the camera. A surface further from the light than the item along a light ray
+// lies in that volume, since nothing is below the ground.
+PixelRect shadow_footprint(const DrawItem& item, const Eigen::Matrix4f& vp, int width, int height,
+                           double pad) {
+  const Eigen::Vector3d light = light_direction();
+  // The item's box as turned, bounded along the axes and grown by `pad`.
+  const Eigen::Matrix4f model = model_of(item);
+  Eigen::AlignedBox3d box;
+  for (int corner = 0; corner < 8; ++corner)
+    box.extend((model * Eigen::Vector4f((corner & 1) ? 0.5f : -0.5f, (corner & 2) ? 0.5f : -0.5f,
+                                        (corner & 4) ? 0.5f : -0.5f, 1.0f))
+                   .head<3>()
+                   .cast<double>());
+  box.min().array() -= pad, box.max().array() += pad;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d p = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+    const Eigen::Vector3d ground = p - std::max(p.z(), 0.0) / light.z() * light;
+    for (const Eigen::Vector3d& q : {p, ground}) {
+      const Eigen::Vector4f clip = vp * Eigen::Vector4f(static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                                        static_cast<float>(q.z()), 1.0f);
+      if (clip.w() <= 1e-3f) return {0, 0, width, height};
+      const double x = (clip.x() / clip.w() * 0.5 + 0.5) * width,
+                   y = (clip.y() / clip.w() * 0.5 + 0.5) * height;
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    }
+  }
+  constexpr int kMargin = 2;  // pixels, for the samples of the edge pixels
+  auto clamp = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(hi))); };
+  return {clamp(std::floor(x0) - kMargin, width), clamp(std::floor(y0) - kMargin, height),
+          clamp(std::ceil(x1) + kMargin, width), clamp(std::ceil(y1) + kMargin, height)};
+}
+
+// Mesa's rasteriser allocates and frees blocks of megabytes for every frame; glibc hands such
+// blocks back to the system when they are freed, and every frame then takes a page fault per 4 kB
+// it touches again (a fifth of the CPU time of a film, docs/rendering.md "Speed"). Freed memory is
+// kept in the process instead, for the whole process, from the first renderer on.
+void keep_freed_memory() {
+  static const bool kept = [] {
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);  // bytes free at the top of a heap before it is given back
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // blocks up to this size come from the heap, not mmap
+    return true;
+  }();
+  (void)kept;
+}
+
+// A framebuffer of `samples` colour and depth-stencil samples per pixel (1: not multisampled).
+GLuint frame_target(int samples, int width, int height) {
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  for (const auto& [format, attachment] : {std::pair<GLenum, GLenum>{GL_RGBA8, GL_COLOR_ATTACHMENT0},
+                                           {GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT}}) {
+    GLuint buffer = 0;
+    glGenRenderbuffers(1, &buffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, format, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
+  }
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError(fmt::format("cannot make a framebuffer of {} samples per pixel", samples));
+  return fbo;
+}
+
+// What the background holds: the ground, the opaque items that stay still, seen from one camera,
+// shadowed by one drawing of the still casters.
+struct Background {
+  std::vector<DrawItem> items;
+  Eigen::Matrix4d view = Eigen::Matrix4d::Zero(), projection = Eigen::Matrix4d::Zero();
+  Colour ground, lines;
+  std::uint64_t still_shadows = 0;
+  bool operator==(const Background& o) const {
+    return items == o.items && view == o.view && projection == o.projection && ground == o.ground &&
+           lines == o.lines && still_shadows == o.still_shadows;
+  }
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -258,14 +375,22 @@ struct Renderer::Impl {
   GLint u_mvp = -1, u_model = -1, u_normal = -1, u_light_vp = -1, u_colour = -1, u_top = -1, u_glow = -1,
         u_alpha = -1, u_light_direction = -1, u_shadow_map = -1, u_use_shadow = -1;
   GLint u_depth_mvp = -1;
-  std::array<Mesh, kShapeCount> shapes;  // indexed by Shape
+  std::array<std::array<Mesh, kLevels>, kShapeCount> shapes;  // by Shape, then level (boxes: all one)
   Mesh ground, lines;
-  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
+  GLuint scene_fbo = 0;  // the frame is drawn here, then resolved into OSMesa's buffer
   GLuint shadow_fbo = 0, shadow_texture = 0;
+  GLuint still_fbo = 0, still_texture = 0;  // the still casters' depth alone
   Eigen::Matrix4f light_vp = Eigen::Matrix4f::Identity();
-  // The casters the shadow map holds: a frame whose casters are the same reuses it.
-  std::vector<DrawItem> casters, last_casters;
-  bool shadow_valid = false;
+  // The casters the shadow map holds: a frame whose casters are the same reuses it; one whose
+  // still casters are the same copies their depth and draws only the moving ones over it.
+  std::vector<DrawItem> casters, last_casters, still, last_still;
+  bool shadow_valid = false, still_valid = false;
+  std::uint64_t still_drawings = 0;  // how many times the still casters' depth was drawn
+  // The background (ground and still opaque items) drawn once into its own framebuffer with the
+  // still casters' shadows, copied at the start of each frame whose background is the same.
+  GLuint background_fbo = 0;
+  Background background, last_background, kept_background;
+  bool background_valid = false;
   std::string gl_renderer;
 
   ~Impl() {
@@ -280,6 +405,7 @@ Renderer::Renderer(int width, int height, int rows, int cols, const RenderSettin
         fmt::format("frame size {}x{} must be even and 16 to 8192 pixels per side", width, height));
   Impl& s = *impl_;
   s.settings = settings;
+  keep_freed_memory();
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,
@@ -320,52 +446,47 @@ Renderer::Renderer(int width, int height, int rows, int cols, const RenderSettin
   s.u_shadow_map = glGetUniformLocation(s.program, "shadow_map");
   s.u_use_shadow = glGetUniformLocation(s.program, "use_shadow");
   s.u_depth_mvp = glGetUniformLocation(s.depth_program, "mvp");
-  s.shapes[static_cast<int>(Shape::kBox)] = upload(box_mesh());
-  s.shapes[static_cast<int>(Shape::kSphere)] = upload(sphere_mesh());
-  s.shapes[static_cast<int>(Shape::kCylinder)] = upload(cylinder_mesh());
-  s.shapes[static_cast<int>(Shape::kCone)] = upload(cone_mesh());
+  s.shapes[static_cast<int>(Shape::kBox)].fill(upload(box_mesh()));
+  for (int i = 0; i < kLevels; ++i) {
+    const int n = kSides[static_cast<std::size_t>(i)];
+    s.shapes[static_cast<int>(Shape::kSphere)][i] = upload(sphere_mesh(n, n / 2));
+    s.shapes[static_cast<int>(Shape::kCylinder)][i] = upload(cylinder_mesh(n));
+    s.shapes[static_cast<int>(Shape::kCone)][i] = upload(cone_mesh(n));
+  }
   s.ground = upload(ground_mesh(rows, cols));
   s.lines = upload(grid_lines(rows, cols));
   s.light_vp = light_matrix(rows, cols);
 
-  // The multisampled framebuffer, resolved into OSMesa's buffer after each frame.
+  // The (multisampled) framebuffer of the scene, resolved into OSMesa's buffer after each frame.
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   s.samples = std::clamp(settings.samples, 1, std::max(1, max_samples));
-  if (s.samples > 1) {
-    glGenFramebuffers(1, &s.msaa_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, s.msaa_fbo);
-    glGenRenderbuffers(1, &s.msaa_colour);
-    glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_colour);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s.samples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s.msaa_colour);
-    glGenRenderbuffers(1, &s.msaa_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s.samples, GL_DEPTH24_STENCIL8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, s.msaa_depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RenderError(fmt::format("cannot make a {}x multisampled framebuffer", s.samples));
-  }
+  s.scene_fbo = frame_target(s.samples, width, height);
   if (settings.shadows) {
     const int n = std::clamp(settings.shadow_size, 64, 8192);
-    glGenTextures(1, &s.shadow_texture);
-    glBindTexture(GL_TEXTURE_2D, s.shadow_texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, n, n, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-    const float border[4] = {1, 1, 1, 1};
-    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    glGenFramebuffers(1, &s.shadow_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, s.shadow_texture, 0);
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RenderError("cannot make the shadow map's framebuffer");
+    // A depth texture of side n and a framebuffer drawing into it.
+    auto depth_target = [n](GLuint& texture, GLuint& fbo) {
+      glGenTextures(1, &texture);
+      glBindTexture(GL_TEXTURE_2D, texture);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, n, n, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+      const float border[4] = {1, 1, 1, 1};
+      glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+      glGenFramebuffers(1, &fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, texture, 0);
+      glDrawBuffer(GL_NONE);
+      glReadBuffer(GL_NONE);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw RenderError("cannot make the shadow map's framebuffer");
+    };
+    depth_target(s.shadow_texture, s.shadow_fbo);
+    depth_target(s.still_texture, s.still_fbo);
     s.settings.shadow_size = n;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -385,7 +506,9 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   OSMesaMakeCurrent(s.context, s.rgba.data(), GL_UNSIGNED_BYTE, s.image.width, s.image.height);
   const int w = s.image.width, h = s.image.height;
 
-  // 1. The shadow map: depth from the light, redrawn only when a caster moved or changed.
+  // 1. The shadow map: depth from the light, redrawn only when a caster moved or changed. A
+  // texel keeps the nearest depth drawn into it whatever the order, so the still casters' depth,
+  // drawn once, copied, and the moving casters drawn over it give the same map as all drawn at once.
   s.casters.clear();
   if (s.settings.shadows)
     for (const DrawItem& item : list.items)
@@ -394,37 +517,65 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   if (s.settings.shadows && !(s.shadow_valid && s.casters == s.last_casters)) {
     std::swap(s.casters, s.last_casters);
     s.shadow_valid = true;
-    glBindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo);
-    glViewport(0, 0, s.settings.shadow_size, s.settings.shadow_size);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    const int n = s.settings.shadow_size;
+    const double texels_per_metre = s.light_vp.block<1, 3>(0, 0).norm() * n / 2;
+    glViewport(0, 0, n, n);
     glUseProgram(s.depth_program);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 4.0f);
-    for (const DrawItem& item : s.last_casters) {
-      const Eigen::Matrix4f mvp = s.light_vp * model_of(item);
-      glUniformMatrix4fv(s.u_depth_mvp, 1, GL_FALSE, mvp.data());
-      const Mesh& mesh = s.shapes[static_cast<int>(item.shape)];
-      glBindVertexArray(mesh.vao);
-      glDrawArrays(GL_TRIANGLES, 0, mesh.count);
+    // Without reuse every caster counts as moving: the still casters' map stays empty.
+    auto still = [&](const DrawItem& item) { return s.settings.reuse && !item.moving; };
+    auto draw_depth = [&](bool still_ones) {
+      for (const DrawItem& item : s.last_casters) {
+        if (still(item) != still_ones) continue;
+        const Eigen::Matrix4f mvp = s.light_vp * model_of(item);
+        glUniformMatrix4fv(s.u_depth_mvp, 1, GL_FALSE, mvp.data());
+        const Mesh& mesh =
+            s.shapes[static_cast<int>(item.shape)][level_for(round_radius(item, 1.0f) * texels_per_metre)];
+        glBindVertexArray(mesh.vao);
+        glDrawArrays(GL_TRIANGLES, 0, mesh.count);
+      }
+    };
+    s.still.clear();
+    for (const DrawItem& item : s.last_casters)
+      if (still(item)) s.still.push_back(item);
+    if (!(s.still_valid && s.still == s.last_still)) {
+      std::swap(s.still, s.last_still);
+      s.still_valid = true;
+      glBindFramebuffer(GL_FRAMEBUFFER, s.still_fbo);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      draw_depth(true);
+      ++s.still_drawings;
     }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.still_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.shadow_fbo);
+    glBlitFramebuffer(0, 0, n, n, 0, 0, n, n, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo);
+    draw_depth(false);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
   // 2. The scene.
-  glBindFramebuffer(GL_FRAMEBUFFER, s.samples > 1 ? s.msaa_fbo : 0);
+  const GLuint target = s.scene_fbo;
   glViewport(0, 0, w, h);
   glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
   glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glUseProgram(s.program);
   const Eigen::Vector3f light = light_direction().cast<float>();
   glUniform3f(s.u_light_direction, light.x(), light.y(), light.z());
   glUniformMatrix4fv(s.u_light_vp, 1, GL_FALSE, s.light_vp.data());
   glUniform1f(s.u_use_shadow, s.settings.shadows ? 1.0f : 0.0f);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, s.shadow_texture);
   glUniform1i(s.u_shadow_map, 0);
   const Eigen::Matrix4f vp = (camera.projection * camera.view).cast<float>();
+  // Pixels per metre at unit distance along the view (for an orthographic view, everywhere).
+  const double pixels_per_metre = std::abs(camera.projection(1, 1)) * h / 2;
+  auto mesh_of = [&](const DrawItem& item, float scale) -> const Mesh& {
+    const Eigen::Vector4f clip = vp * Eigen::Vector4f(static_cast<float>(item.x), static_cast<float>(item.y),
+                                                      static_cast<float>(item.z), 1.0f);
+    const double radius = clip.w() > 1e-3f ? round_radius(item, scale) * pixels_per_metre / clip.w() : 1e9;
+    return s.shapes[static_cast<int>(item.shape)][level_for(radius)];
+  };
   auto draw_mesh = [&](const Mesh& mesh, const Eigen::Matrix4f& model, const Colour& c, const Colour& top,
                        float glow, float alpha, GLenum mode) {
     const Eigen::Matrix4f mvp = vp * model;
@@ -440,19 +591,86 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
     glDrawArrays(mode, 0, mesh.count);
   };
   auto draw_item = [&](const DrawItem& item, float scale = 1.0f) {
-    draw_mesh(s.shapes[static_cast<int>(item.shape)], model_of(item, scale), item.colour, item.top, item.glow,
-              item.alpha, GL_TRIANGLES);
+    draw_mesh(mesh_of(item, scale), model_of(item, scale), item.colour, item.top, item.glow, item.alpha,
+              GL_TRIANGLES);
   };
-  draw_mesh(s.ground, Eigen::Matrix4f::Identity(), list.ground, list.ground, 0.0f, 1.0f, GL_TRIANGLES);
-  draw_mesh(s.lines, Eigen::Matrix4f::Identity(), list.grid_lines, list.grid_lines, 1.0f, 1.0f, GL_LINES);
+  auto clear = [] { glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT); };
+  auto draw_ground = [&] {
+    draw_mesh(s.ground, Eigen::Matrix4f::Identity(), list.ground, list.ground, 0.0f, 1.0f, GL_TRIANGLES);
+    draw_mesh(s.lines, Eigen::Matrix4f::Identity(), list.grid_lines, list.grid_lines, 1.0f, 1.0f,
+              GL_TRIANGLES);
+  };
   std::vector<const DrawItem*> see_through, riding;
+  s.background.items.clear();
   for (const DrawItem& item : list.items) {
     if (item.rides_agent)
       riding.push_back(&item);
     else if (item.alpha < 1.0f)
       see_through.push_back(&item);
-    else
-      draw_item(item);
+    else if (!item.moving)
+      s.background.items.push_back(item);
+  }
+  s.background.view = camera.view, s.background.projection = camera.projection;
+  s.background.ground = list.ground, s.background.lines = list.grid_lines;
+  s.background.still_shadows = s.still_drawings;
+  // The background is kept once two frames in a row share it (a moving camera never does); a
+  // frame with the kept one copies it and redraws it only where a moving item's shadow may fall.
+  bool keep = s.background_valid && s.background == s.kept_background;
+  if (!keep && s.settings.reuse && s.background == s.last_background) {
+    if (!s.background_fbo) s.background_fbo = frame_target(s.samples, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.background_fbo);
+    glBindTexture(GL_TEXTURE_2D, s.still_texture);
+    clear();
+    draw_ground();
+    for (const DrawItem& item : s.background.items) draw_item(item);
+    s.kept_background = s.background;
+    s.background_valid = keep = true;
+  }
+  std::swap(s.background, s.last_background);
+  glBindTexture(GL_TEXTURE_2D, s.shadow_texture);
+  if (keep) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.background_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    if (s.settings.shadows) {
+      // Where moving casters' shadows may fall (grown by three shadow-map texels for the filter),
+      // the background again, with every caster's shadow.
+      const double pad = 3 * 2 / (s.light_vp.block<1, 3>(0, 0).norm() * s.settings.shadow_size);
+      std::vector<PixelRect> rects;
+      for (const DrawItem& item : s.last_casters) {
+        if (!item.moving) continue;
+        PixelRect r = shadow_footprint(item, vp, w, h, pad);
+        for (bool merged = true; merged;) {  // rects that overlap become one
+          merged = false;
+          for (std::size_t i = 0; i < rects.size(); ++i)
+            if (rects[i].overlaps(r)) {
+              r.add(rects[i]);
+              rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(i));
+              merged = true;
+              break;
+            }
+        }
+        if (r.x1 > r.x0 && r.y1 > r.y0) rects.push_back(r);
+      }
+      glEnable(GL_SCISSOR_TEST);
+      for (const PixelRect& r : rects) {
+        glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+        clear();
+        draw_ground();
+        for (const DrawItem& item : s.kept_background.items) draw_item(item);
+      }
+      glDisable(GL_SCISSOR_TEST);
+    }
+    for (const DrawItem& item : list.items)
+      if (item.moving && !item.rides_agent && item.alpha >= 1.0f) draw_item(item);
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    clear();
+    draw_ground();
+    for (const DrawItem& item : list.items)
+      if (!item.rides_agent && item.alpha >= 1.0f) draw_item(item);
   }
   // See-through items back to front, blended, not hiding what lies behind them.
   if (!see_through.empty()) {
@@ -481,29 +699,27 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glStencilFunc(GL_NOTEQUAL, 1, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    draw_mesh(s.shapes[static_cast<int>(agent->shape)], model_of(*agent, kOutlineScale), outline, outline,
-              1.0f, 1.0f, GL_TRIANGLES);
+    draw_mesh(mesh_of(*agent, kOutlineScale), model_of(*agent, kOutlineScale), outline, outline, 1.0f, 1.0f,
+              GL_TRIANGLES);
     glDisable(GL_STENCIL_TEST);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    draw_mesh(s.shapes[static_cast<int>(agent->shape)], model_of(*agent), agent->colour, agent->top, 0.5f,
-              kXrayAlpha, GL_TRIANGLES);
+    draw_mesh(mesh_of(*agent, 1.0f), model_of(*agent), agent->colour, agent->top, 0.5f, kXrayAlpha,
+              GL_TRIANGLES);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    glClear(GL_DEPTH_BUFFER_BIT);  // what the agent carries shows over everything, as it does
+    if (!riding.empty()) glClear(GL_DEPTH_BUFFER_BIT);  // what the agent carries shows over everything
   }
   for (const DrawItem* item : riding) draw_item(*item);
   // 3. Resolve the samples into OSMesa's buffer.
-  if (s.samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.scene_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glFinish();
   // OSMesa's rows run from the bottom; the image's from the top.
   for (int y = 0; y < h; ++y) {

@@ -190,6 +190,50 @@ int mixed_pixels(const Image& image) {
   return n;
 }
 
+// Still boxes and cylinders, a moving sphere passing among them (its shadow falls on the ground and
+// on them), then a still box taken away: frames drawn with what the last ones kept (the still
+// casters' depth, the background) have the very bytes of frames drawn whole, with and without
+// multisampling, from the oblique and the top view.
+TEST(Renderer, WhatIsKeptBetweenFramesChangesNoPixel) {
+  DrawList still{.rows = 6, .cols = 6, .ground = {0.8f, 0.8f, 0.7f}, .grid_lines = {0.4f, 0.4f, 0.4f}};
+  for (int i = 0; i < 4; ++i)
+    still.items.push_back({.shape = i % 2 ? Shape::kCylinder : Shape::kBox,
+                           .x = 1.0 + i,
+                           .y = 2.5,
+                           .z = 0.5,
+                           .sz = 1.0,
+                           .colour = {0.6f, 0.4f, 0.2f},
+                           .top = {0.7f, 0.5f, 0.3f}});
+  std::vector<DrawList> frames;
+  for (int k = 0; k < 8; ++k) {
+    DrawList f = still;
+    if (k >= 6) f.items.erase(f.items.begin() + 1);  // a still body gone: what was kept is redrawn
+    f.items.push_back({.shape = Shape::kSphere,
+                       .x = 0.5 + 0.6 * k,
+                       .y = 3.2,
+                       .z = 0.4,
+                       .sx = 0.8,
+                       .sy = 0.8,
+                       .sz = 0.8,
+                       .colour = {0.1f, 0.3f, 0.9f},
+                       .top = {0.1f, 0.3f, 0.9f},
+                       .moving = true});
+    frames.push_back(f);
+    if (k == 2) frames.push_back(f);  // a frame the same as the last
+  }
+  for (const int samples : {1, 4})
+    for (const bool top : {false, true}) {
+      const Camera cam = top ? top_view(6, 6, 320, 240) : frame_world(6, 6, 320, 240);
+      Renderer kept(320, 240, 6, 6, {.samples = samples}),
+          whole(320, 240, 6, 6, {.samples = samples, .reuse = false});
+      for (std::size_t k = 0; k < frames.size(); ++k) {
+        const std::vector<std::uint8_t> a = kept.draw(frames[k], cam).rgb;
+        EXPECT_EQ(a, whole.draw(frames[k], cam).rgb)
+            << "frame " << k << ", " << samples << " samples, top " << top;
+      }
+    }
+}
+
 TEST(Renderer, MultisamplingGivesEdgesIntermediateColours) {
   const DrawList list = red_box_on_blue(30);
   const Camera cam = top_view(5, 5, 320, 240);

@@ -44,6 +44,9 @@ struct DrawItem {
   float alpha = 1;
   bool agent = false;        ///< The agent's own body (outlined through whatever hides it).
   bool rides_agent = false;  ///< Carried on the agent's back: drawn after its outline, never see-through.
+  /// Moves during the episode (the agent and what it carries, moving hazards, debris, pursuers):
+  /// the renderer keeps the shadows of the other items from frame to frame (docs/rendering.md).
+  bool moving = false;
   bool operator==(const DrawItem&) const = default;
 };
 

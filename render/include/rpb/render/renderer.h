@@ -47,6 +47,10 @@ struct RenderSettings {
   bool shadows = true;        ///< A shadow map for the light.
   int shadow_size = 1024;     ///< The shadow map's side, texels.
   bool agent_outline = true;  ///< The agent outlined and seen through what hides it.
+  /// Keeps what does not change from frame to frame: the still casters' shadow depth and the
+  /// background (ground and still opaque items, redrawn only where moving shadows fall). False
+  /// draws every frame whole: the same pixels, slower (docs/rendering.md, "Speed").
+  bool reuse = true;
 };
 
 /// Draws scenes offscreen at a fixed size.
