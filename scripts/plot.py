@@ -63,9 +63,11 @@ def mean_sd(xs):
     return float(np.mean(xs)), float(np.std(xs, ddof=1)) if len(xs) > 1 else 0.0
 
 
-def save(fig, out, name):
-    for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110, bbox_inches="tight")
+def save(fig, out, name, exts=("png", "svg"), dpi=110, tight=True):
+    """Write fig as out/name.EXT for each of exts and close it. tight crops to the drawing; without
+    it the file keeps the figure's own size (figsize × dpi pixels)."""
+    for ext in exts:
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=dpi, bbox_inches="tight" if tight else None)
     plt.close(fig)
 
 
