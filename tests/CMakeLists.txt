@@ -79,6 +79,9 @@ add_test(NAME experiment_quick COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/quick_
 set_tests_properties(experiment_quick PROPERTIES TIMEOUT 900)
 # The paired statistics of the physical-drift comparison, against hand-computed p-values.
 add_test(NAME physical_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/physical_stats_test.sh ${PROJECT_SOURCE_DIR})
+# The figures of the physical-drift comparison and of the model gap, drawn from hand-made CSVs: PNGs
+# that decode at the size of their panels; bad input refused in one line, writing nothing.
+add_test(NAME result_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh ${PROJECT_SOURCE_DIR})
 
 # The installed package from projects of their own (tests/consumer/): each test installs this
 # build into a temporary prefix and builds and runs a consumer against it. The worlds consumer
