@@ -133,8 +133,9 @@ def figure(results, column, alpha, folder):
             jitter = (np.arange(len(d)) % 7 - 3) * 0.04
             bottom.scatter(i + jitter, d, s=9, color=colour, zorder=2)
             bottom.plot([i - 0.3, i + 0.3], [np.median(d)] * 2, color="black", linewidth=2, zorder=3)
-            bottom.annotate(f"Holm p {fmt_p(ph)}{' *' if ph < alpha else ''}", (i, 1), xycoords=("data", "axes fraction"),
-                            xytext=(0, -10), textcoords="offset points", ha="center", fontsize=7)
+            bottom.annotate(f"Holm p {fmt_p(ph)}{' *' if ph < alpha else ''}", (i, 1),
+                            xycoords=("data", "axes fraction"), xytext=(0, -10), textcoords="offset points",
+                            ha="center", fontsize=7)
         bottom.set_xticks(range(len(names)), names, fontsize=8)
         bottom.set_xlim(-0.6, len(names) - 0.4)
         lo, hi = bottom.get_ylim()
