@@ -172,7 +172,9 @@ const std::vector<std::string>& experiment_scenario_keys() {
 // Reads args.scenario into the arguments whose options `cmd` was not given.
 void use_experiment_scenario(const CLI::App& cmd, ExperimentArgs& a) {
   if (a.scenario.empty()) return;
-  const Scenario s = read_scenario(a.scenario);
+  // Parsed, not read with its map: an experiment's scenario names none (the key is refused).
+  const Scenario s =
+      parse_scenario(read_input_file(a.scenario, kMaxScenarioBytes, "scenario file"), a.scenario);
   refuse_keys_except(s, experiment_scenario_keys(), "an experiment");
   const auto given = [&](const char* option) { return cmd.get_option(option)->count() > 0; };
   if (s.contents.contains("world") && !given("--world")) a.world = s.world.world;
@@ -289,11 +291,25 @@ void run_units(const ExperimentPlan& plan, const std::vector<Cell>& cells, const
   });
 }
 
+// The first difference between two plans, as plan_difference gives it, except that scenarios are
+// compared by their contents: the path a scenario was given by is information (the same file
+// named from another folder, or a copy elsewhere, is the same scenario).
+std::string experiment_difference(const ExperimentPlan& recorded, const ExperimentPlan& wanted) {
+  if (recorded.scenario.empty() || wanted.scenario.empty()) return plan_difference(recorded, wanted);
+  if (const std::string d = scenario_difference(nlohmann::ordered_json::parse(recorded.scenario),
+                                                nlohmann::ordered_json::parse(wanted.scenario));
+      !d.empty())
+    return "scenario " + d;
+  ExperimentPlan same = recorded;
+  same.scenario = wanted.scenario;
+  return plan_difference(same, wanted);
+}
+
 // Refuses a folder whose plan.json is another plan's.
 void check_plan(const fs::path& dir, const ExperimentPlan& plan) {
   const fs::path path = dir / "plan.json";
   if (!fs::exists(path)) return;
-  if (const std::string d = plan_difference(read_plan(path.string()), plan); !d.empty())
+  if (const std::string d = experiment_difference(read_plan(path.string()), plan); !d.empty())
     throw std::runtime_error(
         fmt::format("'{}' holds another experiment ({}); use another folder", quote_path(dir.string()), d));
 }
@@ -328,6 +344,13 @@ int run_physical(const ExperimentArgs& a) {
   if (!scale)
     throw std::invalid_argument(
         fmt::format("unknown scale '{}' (expected paper or quick)", excerpt(a.scale)));
+  // The loss is measured over the scale's window of episodes at each preference's end, so a
+  // preference needs at least that many (docs/experiments.md, "physical").
+  if (a.episodes > 0 && a.episodes < scale->window)
+    throw std::invalid_argument(
+        fmt::format("experiment physical needs --episodes-per-pref of at least {} at scale {} (its window of {} "
+                    "episodes), got {}",
+                    scale->window, scale->name, scale->window, a.episodes));
   const std::vector<std::string> worlds =
       a.world == "all" ? paper_worlds() : std::vector<std::string>{a.world};
   for (const auto& w : worlds) world_definition(w);
@@ -517,10 +540,10 @@ int run_merge(const std::string& out, const std::vector<std::string>& sources) {
     if (!fs::exists(path))
       throw std::runtime_error(fmt::format("'{}' is not an experiment folder (no plan.json)", quote_path(s)));
     const ExperimentPlan p = read_plan(path.string());
-    if (plan && *plan != p)
-      throw std::runtime_error(fmt::format("'{}' is a shard of another experiment ({})", quote_path(s),
-                                           plan_difference(p, *plan)));
-    plan = p;
+    if (plan)
+      if (const std::string d = experiment_difference(p, *plan); !d.empty())
+        throw std::runtime_error(fmt::format("'{}' is a shard of another experiment ({})", quote_path(s), d));
+    if (!plan) plan = p;
   }
   std::map<std::string, FoundUnit> units;
   for (const std::string& s : sources) add_units(units, read_units(s, *plan));

@@ -6,18 +6,23 @@
 // schedule (the learning episodes' returns are hashed too). Each step feeds the state, the reward
 // vector, the flags and the agent's exact position into an FNV-1a hash; the file keeps each
 // episode's hash, return and steps and the top 32 bits of the running hash after every step, so
-// that `check` can say at which step a replay first differs.
+// that `check` can say at which step a replay first differs, and the scenario's record (its
+// contents and its map's), from which `check` replays. `check` exits 0 identical, 1 differs, 2 on
+// any error (docs/worlds.md, "Golden runs").
 #include "golden_command.h"
 
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "cli_options.h"
+#include "command_error.h"
 #include "output.h"
 #include "rpb/learning/configuration.h"
 #include "rpb/learning/offline.h"
@@ -35,6 +40,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr int kGoldenVersion = 1;
+constexpr int kCheckErrorStatus = 2;  // golden check's exit status on an error (1: differs)
 constexpr std::size_t kMaxGoldenBytes = 64 << 20;
 constexpr int kMaxGoldenEpisodes = 10'000;
 constexpr int kMaxTrainEpisodes = 100'000;
@@ -148,33 +154,55 @@ int record(const GoldenArgs& a) {
   return 0;
 }
 
-// The golden file's fields, with one-line messages.
+// The golden file's fields, with one-line messages. The scenario is the one the file stores (its
+// contents and its map's), so that a check needs neither the scenario file nor the map file.
 GoldenArgs golden_file_args(const Json& j, const std::string& path, std::vector<Golden::Episode>& episodes,
                             std::vector<std::string>& learning) {
   const auto bad = [&](const std::string& what) {
     return InputError(fmt::format("{}: not a golden file: {}", quote_path(path), what));
   };
+  const auto hex_digits = [](const std::string& text, std::size_t size) {
+    return text.size() == size && text.find_first_not_of("0123456789abcdef") == std::string::npos;
+  };
   if (!j.is_object() || j.value("format", "") != "rpb-golden") throw bad("no \"format\": \"rpb-golden\"");
   if (j.value("version", 0) != kGoldenVersion) throw bad(fmt::format("version is not {}", kGoldenVersion));
-  const Json& sc = j.at("scenario");
-  if (!sc.is_object() || !sc.at("path").is_string()) throw bad("no scenario");
-  const Scenario s = parse_scenario(sc.at("contents").dump(1), sc.at("path").get<std::string>());
+  if (!j.contains("scenario") || !j.at("scenario").is_object()) throw bad("no scenario");
+  const Scenario s = scenario_from_record(j.at("scenario"), path);
   GoldenArgs a{.world = s.world};
   a.world.scenario = s.path;
   a.seed = j.at("seed").get<std::uint64_t>();
   a.algo = j.at("algo").get<std::string>();
   a.train_episodes = j.at("train_episodes").get<int>();
   learning = j.at("learning").get<std::vector<std::string>>();
-  for (const Json& e : j.at("episodes"))
-    episodes.push_back({.hash = e.at("hash").get<std::string>(),
-                        .steps = e.at("steps").get<int>(),
-                        .returns = e.at("returns").get<std::vector<double>>(),
-                        .step_hashes = e.at("step_hashes").get<std::string>()});
+  for (const std::string& h : learning)
+    if (!hex_digits(h, 16)) throw bad("a learning episode's hash is not 16 hex digits");
+  for (const Json& e : j.at("episodes")) {
+    Golden::Episode episode{.hash = e.at("hash").get<std::string>(),
+                            .steps = e.at("steps").get<int>(),
+                            .returns = e.at("returns").get<std::vector<double>>(),
+                            .step_hashes = e.at("step_hashes").get<std::string>()};
+    const auto n = episodes.size();
+    if (episode.steps < 1 || !hex_digits(episode.hash, 16) ||
+        !hex_digits(episode.step_hashes, 8 * static_cast<std::size_t>(episode.steps)))
+      throw bad(fmt::format("episode {} needs steps >= 1, a hash of 16 hex digits and 8 per step", n));
+    episodes.push_back(std::move(episode));
+  }
   a.episodes = static_cast<int>(episodes.size());
   if (a.episodes < 1 || a.episodes > kMaxGoldenEpisodes) throw bad("no episodes");
   if (!a.algo.empty() && (a.train_episodes < 1 || a.train_episodes > kMaxTrainEpisodes))
     throw bad("train_episodes out of range");
   return a;
+}
+
+// The 0-based step of an episode at which a replay first differs from the record: the first
+// step whose running hash differs; else, where one is longer, the step the shorter lacks; else
+// (the same step hashes, another return or final hash: an edited record) the episode's last step.
+std::size_t first_different_step(const Golden::Episode& w, const Golden::Episode& g) {
+  const std::size_t common = std::min(w.step_hashes.size(), g.step_hashes.size()) / 8;
+  std::size_t step = 0;
+  while (step < common && w.step_hashes.compare(8 * step, 8, g.step_hashes, 8 * step, 8) == 0) ++step;
+  if (step == common && w.step_hashes.size() == g.step_hashes.size() && common > 0) return common - 1;
+  return step;
 }
 
 int check(const GoldenArgs& c) {
@@ -197,15 +225,12 @@ int check(const GoldenArgs& c) {
   for (std::size_t e = 0; e < want.size(); ++e) {
     const Golden::Episode& w = want[e];
     const Golden::Episode& g = got.episodes[e];
-    if (w.hash == g.hash && w.steps == g.steps && w.returns == g.returns) continue;
-    std::size_t step = 0;
-    while (8 * step + 8 <= w.step_hashes.size() && 8 * step + 8 <= g.step_hashes.size() &&
-           w.step_hashes.compare(8 * step, 8, g.step_hashes, 8 * step, 8) == 0)
-      ++step;
+    if (w.hash == g.hash && w.steps == g.steps && w.returns == g.returns && w.step_hashes == g.step_hashes)
+      continue;
     std::printf(
         "differs: episode %zu, step %zu (recorded %d steps, return %s; replayed %d steps, return %s)\n", e,
-        step + 1, w.steps, fmt::format("{}", fmt::join(w.returns, ",")).c_str(), g.steps,
-        fmt::format("{}", fmt::join(g.returns, ",")).c_str());
+        first_different_step(w, g) + 1, w.steps, fmt::format("{}", fmt::join(w.returns, ",")).c_str(),
+        g.steps, fmt::format("{}", fmt::join(g.returns, ",")).c_str());
     return 1;
   }
   std::printf("identical: %zu episodes%s\n", want.size(), learning.empty() ? "" : " and the learning run");
@@ -230,7 +255,8 @@ std::function<int()> add_golden_command(CLI::App& app) {
   rec->add_option("--seed", args->seed, "Seed (default: the scenario's, else 0)")->check(kCount);
   rec->add_option("--out", args->out, "Golden file to write")->required()->check(kPath);
   auto* chk = cmd->add_subcommand(
-      "check", "Replay a golden file: 'identical' (exit 0) or the first difference (exit 1)");
+      "check",
+      "Replay a golden file: 'identical' (exit 0), the first difference (exit 1), or an error (exit 2)");
   chk->add_option("file", args->file, "The golden file")->required()->check(kPath);
   return [cmd, rec, chk, args]() -> int {
     if (!cmd->parsed()) return -1;
@@ -238,7 +264,18 @@ std::function<int()> add_golden_command(CLI::App& app) {
       use_scenario(*rec, args->world, &args->seed);
       return record(*args);
     }
-    return chk->parsed() ? check(*args) : -1;
+    if (!chk->parsed()) return -1;
+    // Exit 1 means "differs": every error of a check exits 2, so that CI tells the two apart.
+    try {
+      return check(*args);
+    } catch (const std::filesystem::filesystem_error& e) {
+      throw CommandError(fmt::format("'{}': {}", quote_path(e.path1().string()), e.code().message()),
+                         kCheckErrorStatus);
+    } catch (const std::bad_alloc&) {
+      throw CommandError("out of memory", kCheckErrorStatus);
+    } catch (const std::exception& e) {
+      throw CommandError(e.what(), kCheckErrorStatus);
+    }
   };
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bench_command.h"
+#include "command_error.h"
 #include "experiment_command.h"
 #include "golden_command.h"
 #include "modelgap_command.h"
@@ -85,6 +86,8 @@ int run(int argc, char** argv) {
   try {
     for (const auto& command : commands)
       if (const int rc = command(); rc >= 0) return rc;
+  } catch (const rpb::app::CommandError& e) {
+    return fail(e.what(), e.status());
   } catch (const std::filesystem::filesystem_error& e) {
     return fail(fmt::format("'{}': {}", rpb::quote_path(e.path1().string()), e.code().message()), 1);
   } catch (const std::bad_alloc&) {

@@ -7,9 +7,12 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
+#include <set>
 
 #include "command_limits.h"
 #include "rpb/worlds/input.h"
+#include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"
 
 namespace rpb::app {
@@ -17,12 +20,21 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// The line of every object key of a JSON text, by its dotted path ("physics.thrust"); the text
-// has already been parsed, so this scan only has to follow strings and nesting.
-std::map<std::string, int> key_lines(const std::string& text) {
+// A key that an object of the text holds twice: its dotted path and the line of the second.
+struct DuplicateKey {
+  std::string key;
+  int line = 0;
+};
+
+// The line of every object key of a JSON text, by its dotted path ("physics.thrust"), and the
+// first key an object holds twice (the JSON parser keeps the last silently); the text has
+// already been parsed, so this scan only has to follow strings and nesting.
+std::map<std::string, int> key_lines(const std::string& text,
+                                     std::optional<DuplicateKey>* duplicate = nullptr) {
   std::map<std::string, int> lines;
   std::vector<std::string> path;  // the key of each open container ("" for an array's elements)
   std::vector<char> open;
+  std::vector<std::set<std::string>> seen;  // the keys of each open container so far
   std::string last_key;
   int line = 1;
   auto prefix = [&] {
@@ -50,12 +62,15 @@ std::map<std::string, int> key_lines(const std::string& text) {
       if (k < text.size() && text[k] == ':' && !open.empty() && open.back() == '{') {
         last_key = s;
         lines.emplace(prefix() + s, at);
+        if (!seen.back().insert(s).second && duplicate && !*duplicate)
+          *duplicate = DuplicateKey{.key = prefix() + s, .line = at};
       }
     } else if (c == '{' || c == '[') {
       path.push_back(!open.empty() && open.back() == '{' ? last_key : "");
       open.push_back(c);
+      seen.emplace_back();
     } else if (c == '}' || c == ']') {
-      if (!open.empty()) open.pop_back(), path.pop_back();
+      if (!open.empty()) open.pop_back(), path.pop_back(), seen.pop_back();
     }
   }
   return lines;
@@ -188,7 +203,10 @@ const std::map<std::string, Copy>& copies() {
   t[option] = [](WorldArgs& to, const WorldArgs& from) { to.field = from.field; }
     RPB_COPY("--world", world);
     RPB_COPY("--backend", backend);
-    RPB_COPY("--map", map);
+    t["--map"] = [](WorldArgs& to, const WorldArgs& from) {
+      to.map = from.map;
+      to.map_text = from.map_text;
+    };
     RPB_COPY("--state", state);
     RPB_COPY("--random-layout", random_layout);
     RPB_COPY("--fixed-start", fixed_start);
@@ -248,8 +266,12 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     throw not_json(at, what);
   }
   const Reader r(path, text);
-  s.lines = key_lines(text);
+  std::optional<DuplicateKey> duplicate;
+  s.lines = key_lines(text, &duplicate);
   if (!s.contents.is_object()) r.fail("", "a scenario is a JSON object");
+  if (duplicate)
+    throw InputError(
+        fmt::format("{}:{}: duplicate key '{}'", quote_path(path), duplicate->line, excerpt(duplicate->key)));
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::vector<Key> top = {
       {"world", "--world",
@@ -287,7 +309,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
          for (const Json& d : j) {
            const std::string text = rd.name(d, key, {});
            try {
-             parse_drift(text);
+             parse_drift(text, "'drift' entry");
            } catch (const std::invalid_argument& e) {
              rd.fail(key, e.what());
            }
@@ -327,7 +349,64 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
 }
 
 Scenario read_scenario(const std::string& path) {
-  return parse_scenario(read_input_file(path, kMaxScenarioBytes, "scenario file"), path);
+  Scenario s = parse_scenario(read_input_file(path, kMaxScenarioBytes, "scenario file"), path);
+  // The map is read with the scenario, so that what outputs record of it is its contents.
+  if (!s.world.map.empty()) s.world.map_text = read_input_file(s.world.map, kMaxMapBytes, "map file");
+  return s;
+}
+
+Scenario scenario_from_record(const Json& record, const std::string& source) {
+  const auto bad = [&](const std::string& what) {
+    return InputError(fmt::format("{}: {}", quote_path(source), what));
+  };
+  if (!record.is_object() || !record.contains("path") || !record.at("path").is_string() ||
+      !record.contains("contents"))
+    throw bad("its scenario must be an object with a path and contents");
+  Scenario s = parse_scenario(record.at("contents").dump(1), record.at("path").get<std::string>());
+  if (record.contains("map")) {
+    const Json& map = record.at("map");
+    if (!map.is_object() || !map.contains("contents") || !map.at("contents").is_string())
+      throw bad("its scenario's map must be an object with the map's contents");
+    if (s.world.map.empty()) throw bad("its scenario holds a map that the scenario does not name");
+    s.world.map_text = map.at("contents").get<std::string>();
+  }
+  return s;
+}
+
+namespace {
+
+// The first dotted key at which two JSON values differ, objects compared key by key whatever
+// their order, as "'KEY' A, not B" ("'contents'" for values that are not both objects).
+std::string first_difference(const nlohmann::json& a, const nlohmann::json& b, const std::string& key) {
+  if (a == b) return {};
+  const auto value = [](const nlohmann::json& v) { return excerpt(v.dump()); };
+  const auto member = [&](const std::string& k) { return key.empty() ? k : fmt::format("{}.{}", key, k); };
+  if (a.is_object() && b.is_object()) {
+    for (const auto& [k, v] : a.items()) {
+      const std::string sub = member(k);
+      if (!b.contains(k)) return fmt::format("'{}' {}, not none", excerpt(sub), value(v));
+      if (std::string d = first_difference(v, b.at(k), sub); !d.empty()) return d;
+    }
+    for (const auto& [k, v] : b.items())
+      if (!a.contains(k)) return fmt::format("'{}' none, not {}", excerpt(member(k)), value(v));
+  }
+  return fmt::format("'{}' {}, not {}", excerpt(key.empty() ? "contents" : key), value(a), value(b));
+}
+
+}  // namespace
+
+std::string scenario_difference(const Json& recorded, const Json& wanted) {
+  const auto part = [](const Json& r, const char* name) {
+    return r.is_object() && r.contains(name) ? nlohmann::json(r.at(name)) : nlohmann::json();
+  };
+  if (std::string d = first_difference(part(recorded, "contents"), part(wanted, "contents"), ""); !d.empty())
+    return d;
+  const nlohmann::json a = part(recorded, "map"), b = part(wanted, "map");
+  const auto text = [](const nlohmann::json& m) {
+    return m.is_object() && m.contains("contents") ? m.at("contents") : nlohmann::json();
+  };
+  if (text(a) != text(b)) return "the map's contents differ";
+  return {};
 }
 
 void apply_scenario(const Scenario& scenario, const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed) {
@@ -359,10 +438,57 @@ void refuse_keys_except(const Scenario& scenario, const std::vector<std::string>
   }
 }
 
+namespace {
+
+// The settings only the force dynamics reads, by option and scenario key (docs/worlds.md,
+// "Dynamics: servo and force"); rolling debris and pursuit are refused by the world itself.
+const std::vector<std::pair<std::string, std::string>>& force_only_settings() {
+  static const std::vector<std::pair<std::string, std::string>> settings = [] {
+    std::vector<std::pair<std::string, std::string>> list;
+    for (const Key& k : physics_keys()) {
+      const std::string option = k.option;
+      if (option != "--ticks-per-action" && option != "--action-seconds" && option != "--mass" &&
+          option != "--debris" && option != "--pursuit")
+        list.emplace_back(option, std::string("physics.") + k.name);
+    }
+    list.emplace_back("--drift", "drift");
+    return list;
+  }();
+  return settings;
+}
+
+// Refuses a force-only setting that the command line or the scenario gave under servo: a
+// default nobody gave is never refused.
+void refuse_force_settings_under_servo(const CLI::App& cmd, const WorldArgs& args, const Scenario* scenario) {
+  if (args.dynamics != "servo") return;
+  const auto given = [&](const std::string& option) {
+    const CLI::Option* o = cmd.get_option_no_throw(option);
+    return o != nullptr && o->count() > 0;
+  };
+  for (const auto& [option, key] : force_only_settings())
+    if (given(option) && !(option == "--drift" && drift_cleared(args)))
+      throw InputError(fmt::format("{} needs --dynamics force (servo does not read it)", option));
+  if (scenario == nullptr) return;
+  for (const auto& [option, key] : force_only_settings()) {
+    if (std::find(scenario->options.begin(), scenario->options.end(), option) == scenario->options.end())
+      continue;
+    const auto line = scenario->lines.find(key);
+    throw InputError(
+        fmt::format("{}:{}: '{}' needs --dynamics force (\"dynamics\": \"force\"; servo does not read it)",
+                    quote_path(scenario->path), line == scenario->lines.end() ? 1 : line->second, key));
+  }
+}
+
+}  // namespace
+
 void use_scenario(const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed) {
-  if (args.scenario.empty()) return;
+  if (args.scenario.empty()) {
+    refuse_force_settings_under_servo(cmd, args, nullptr);
+    return;
+  }
   const Scenario s = read_scenario(args.scenario);
   apply_scenario(s, cmd, args, seed);
+  refuse_force_settings_under_servo(cmd, args, &s);
   args.scenario_record = scenario_record(s);
 }
 
@@ -376,7 +502,10 @@ void add_scenario_option(CLI::App& cmd, WorldArgs& args) {
 
 nlohmann::ordered_json scenario_record(const std::optional<Scenario>& scenario) {
   if (!scenario) return nullptr;
-  return {{"path", scenario->path}, {"contents", scenario->contents}};
+  Json record = {{"path", scenario->path}, {"contents", scenario->contents}};
+  if (scenario->world.map_text)
+    record["map"] = {{"path", scenario->world.map}, {"contents", *scenario->world.map_text}};
+  return record;
 }
 
 }  // namespace rpb::app

@@ -3,7 +3,8 @@
 // line-precise errors ("FILE:LINE: message"). docs/worlds.md, "Scenario files", lists the keys.
 //
 // A command that takes `--scenario FILE` reads it, then lets every option given on the command
-// line override the file's value; its outputs record the scenario (path and contents).
+// line override the file's value; its outputs record the scenario: its contents and the contents of
+// the map it names, with the path only as information (docs/worlds.md, "What outputs record").
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -20,7 +21,7 @@ namespace rpb::app {
 
 /// A scenario as read from its file.
 struct Scenario {
-  std::string path;                   ///< The file it was read from.
+  std::string path;                   ///< The file it was read from (information: records compare contents).
   nlohmann::ordered_json contents;    ///< The file's JSON, as written (outputs record it).
   WorldArgs world;                    ///< The defaults with the file's values.
   std::vector<std::string> options;   ///< The command-line options the file sets ("--thrust", ...).
@@ -31,8 +32,19 @@ struct Scenario {
 /// The largest scenario file, bytes.
 inline constexpr std::size_t kMaxScenarioBytes = 1 << 20;
 
-/// Reads and validates a scenario file; throws InputError "FILE:LINE: message".
+/// Reads and validates a scenario file, and reads the map file it names (into world.map_text);
+/// throws InputError "FILE:LINE: message" (a map that cannot be read: "MAP: message").
 Scenario read_scenario(const std::string& path);
+
+/// The scenario an output recorded (scenario_record): parsed from the stored contents, with the
+/// stored map contents where the record holds them (a record without them reads the map file, as
+/// named relative to the recorded path). Reads no scenario file. Throws InputError naming `source`.
+Scenario scenario_from_record(const nlohmann::ordered_json& record, const std::string& source);
+
+/// The first difference between two scenario records' contents and map contents (paths are
+/// information, not compared), as "'physics.thrust' 12, not 16" (the first record's value first),
+/// or empty when they hold the same scenario.
+std::string scenario_difference(const nlohmann::ordered_json& recorded, const nlohmann::ordered_json& wanted);
 
 /// Parses and validates scenario text; `path` names it in messages and anchors a relative map.
 Scenario parse_scenario(const std::string& text, const std::string& path);
@@ -49,10 +61,14 @@ void apply_scenario(const Scenario& scenario, const CLI::App& cmd, WorldArgs& ar
 void add_scenario_option(CLI::App& cmd, WorldArgs& args);
 
 /// Where args.scenario names a file: reads it, applies it (apply_scenario) and sets
-/// args.scenario_record.
+/// args.scenario_record. Then, with or without a scenario, refuses a setting only the force
+/// dynamics reads (thrust, friction, ...) that the command line or the scenario gave while the
+/// dynamics is servo: "--thrust needs --dynamics force" or "FILE:LINE: 'physics.thrust' needs
+/// \"dynamics\": \"force\"" (docs/worlds.md, "Dynamics: servo and force").
 void use_scenario(const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed);
 
-/// What outputs record of a scenario: null without one, else its path and contents.
+/// What outputs record of a scenario: null without one, else {"path", "contents"} and, where it
+/// names a map, "map": {"path", "contents"} (the map file's text).
 nlohmann::ordered_json scenario_record(const std::optional<Scenario>& scenario);
 
 }  // namespace rpb::app

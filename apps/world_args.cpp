@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "command_limits.h"
@@ -28,7 +29,8 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
     throw std::invalid_argument(
         fmt::format("unknown backend '{}' (expected bullet or grid)", excerpt(args.backend)));
   options.backend = *backend;
-  if (!args.map.empty()) options.layout = read_map_file(args.map);
+  if (!args.map.empty())
+    options.layout = args.map_text ? parse_map(*args.map_text, args.map) : read_map_file(args.map);
   if (args.nonstationary)
     options.relocation = {.every_episodes = args.relocate_every, .fraction = args.relocate_fraction};
   options.physics.ticks_per_action = args.ticks_per_action;
@@ -50,7 +52,12 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
                            .still_speed = args.still_speed,
                            .velocity_state = args.velocity_state == "on",
                            .current_per_depth = args.current};
-  for (const std::string& d : args.drift) options.drift.push_back(parse_drift(d));
+  // `--drift none` alone clears the drift a scenario gave (docs/worlds.md, "Phenomena and physical drift").
+  if (!drift_cleared(args))
+    for (const std::string& d : args.drift) {
+      if (d == "none") throw std::invalid_argument("--drift none clears the drift and takes no other --drift");
+      options.drift.push_back(parse_drift(d));
+    }
   if (args.debris != "on" && args.debris != "off")
     throw std::invalid_argument(fmt::format("--debris must be on or off, got '{}'", excerpt(args.debris)));
   options.debris = args.debris == "on";
@@ -70,17 +77,19 @@ constexpr const char* kDriftNames[] = {"friction",      "thrust",        "mass",
 
 }  // namespace
 
+bool drift_cleared(const WorldArgs& args) { return args.drift.size() == 1 && args.drift.front() == "none"; }
+
 std::string drift_name(const Drift& d) {
   if (d.parameter == DriftParameter::kThruster) return kDriftNames[4 + d.thruster];
   return kDriftNames[static_cast<int>(d.parameter)];
 }
 
-Drift parse_drift(const std::string& text) {
+Drift parse_drift(const std::string& text, const std::string& name_in_messages) {
   const auto bad = [&] {
     return std::invalid_argument(fmt::format(
-        "--drift '{}' must be PARAMETER=LOW:HIGH,every=N (PARAMETER friction, thrust, mass, current or "
+        "{} '{}' must be PARAMETER=LOW:HIGH,every=N (PARAMETER friction, thrust, mass, current or "
         "thruster-east/-west/-north/-south)",
-        excerpt(text)));
+        name_in_messages, excerpt(text)));
   };
   const auto eq = text.find('='), colon = text.find(':'), comma = text.find(",every=");
   if (eq == std::string::npos || colon == std::string::npos || comma == std::string::npos || !(eq < colon) ||
@@ -101,6 +110,16 @@ Drift parse_drift(const std::string& text) {
   d.low = *low;
   d.high = *high;
   d.every_episodes = static_cast<int>(*every);
+  // The world's own checks (check_options), here so that a scenario's message has its line.
+  if (!std::isfinite(d.low) || !std::isfinite(d.high) || d.low > d.high)
+    throw std::invalid_argument(
+        fmt::format("{} '{}' needs finite LOW <= HIGH", name_in_messages, excerpt(text)));
+  if (d.parameter == DriftParameter::kMass && d.low <= 0)
+    throw std::invalid_argument(
+        fmt::format("{} '{}': a mass must stay above 0", name_in_messages, excerpt(text)));
+  if (d.parameter != DriftParameter::kCurrent && d.low < 0)
+    throw std::invalid_argument(
+        fmt::format("{} '{}': {} must stay at or above 0", name_in_messages, excerpt(text), name));
   return d;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct WorldArgs {
   std::string world = default_world();
   std::string backend = "bullet";
   std::string map;
+  /// The map's contents where they came with a scenario (read with it, or stored in a record):
+  /// parsed instead of reading `map`, which then only names them. Empty: read `map`.
+  std::optional<std::string> map_text;
   bool nonstationary = false;
   int relocate_every = 100;
   double relocate_fraction = 0.25;
@@ -47,8 +51,13 @@ struct WorldArgs {
 WorldOptions world_options(const WorldArgs& args, StateEncoding fallback = StateEncoding::kMarkov);
 
 /// Parses a drift "PARAMETER=LOW:HIGH,every=N", PARAMETER one of friction, thrust, mass, current,
-/// thruster-east, thruster-west, thruster-north, thruster-south; throws std::invalid_argument.
-Drift parse_drift(const std::string& text);
+/// thruster-east, thruster-west, thruster-north, thruster-south, LOW <= HIGH finite (a mass above
+/// 0, any other but the current at or above 0); throws std::invalid_argument whose message names
+/// the value as `name_in_messages` ("--drift", or a scenario's "'drift' entry").
+Drift parse_drift(const std::string& text, const std::string& name_in_messages = "--drift");
+
+/// Whether the drift is `--drift none` alone: no drift, over a scenario's.
+bool drift_cleared(const WorldArgs& args);
 
 /// A drift's parameter as --drift names it ("friction", "thruster-east", ...).
 std::string drift_name(const Drift& drift);

@@ -43,6 +43,8 @@ target_link_libraries(rpb_tests PRIVATE rpb::learning rpb::worlds rpb::physics f
 gtest_discover_tests(rpb_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:rpb>)
+# Scenario records hold contents; golden check's exit statuses and hash checks (tests/apps/scenario_records_test.sh).
+add_test(NAME cli_scenario_records COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/scenario_records_test.sh $<TARGET_FILE:rpb>)
 # The bad-input corpus (tests/apps/bad_inputs.tsv): one exact error line each, nothing created or changed.
 add_test(NAME cli_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_input_test.sh $<TARGET_FILE:rpb>
                                      ${CMAKE_CURRENT_SOURCE_DIR}/apps/bad_inputs.tsv)

@@ -232,7 +232,13 @@ void bind_worlds(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("world", &WorldArgs::world)
       .def_readwrite("backend", &WorldArgs::backend)
-      .def_readwrite("map", &WorldArgs::map)
+      // A map set here replaces the one a scenario named, with the contents read with it.
+      .def_property(
+          "map", [](const WorldArgs& a) { return a.map; },
+          [](WorldArgs& a, const std::string& map) {
+            a.map = map;
+            a.map_text.reset();
+          })
       .def_readwrite("nonstationary", &WorldArgs::nonstationary)
       .def_readwrite("relocate_every", &WorldArgs::relocate_every)
       .def_readwrite("relocate_fraction", &WorldArgs::relocate_fraction)
