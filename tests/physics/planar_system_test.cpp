@@ -120,6 +120,47 @@ TEST(PlanarSystem, AThrustingDiscPushesAnotherAndBothMoveAsOneAfterTheyTouch) {
   EXPECT_EQ(s.body(1).position.y, 0.0);
 }
 
+// How far from the closed form a push may land. The momentum F t is shared exactly, so the
+// velocities are the closed form's to rounding; the positions carry the contact skin (each
+// resolved contact leaves the discs about 1e-9 m apart, and disc 2 is pushed on by it at every
+// tick): 1.6e-8 m after 16 ticks, measured.
+constexpr double kPushGap = 1e-9;                 // metres between the discs at the start
+constexpr double kPushVelocityTolerance = 1e-12;  // m/s
+constexpr double kPushPositionTolerance = 1e-7;   // metres
+
+TEST(PlanarSystem, TwoDiscsPushedTogetherAccelerateAtThrustOverTheirTotalMass) {
+  // Frictionless: disc 1 (1 kg) thrusts east with F = 16 N against disc 2 (2 kg) at rest, just
+  // touching it. Pushed together both accelerate at a = F / (m1 + m2) = 16/3 m/s^2, so after
+  // T = 1 s (16 ticks) both move at a T = 5.333 m/s and disc 2 has gone a T^2 / 2 = 2.667 m.
+  PlanarSystem s;
+  s.add_body({.radius = 0.3, .mass = 1.0, .friction = 0.0, .restitution = 0.5}, {0, 0});
+  s.add_body({.radius = 0.45, .mass = 2.0, .friction = 0.0, .restitution = 0.5}, {0.75 + kPushGap, 0});
+  const Vec2 thrust{16, 0};
+  for (int i = 0; i < 16; ++i) s.advance({&thrust, 1}, kTick);
+  const double a = 16.0 / 3.0, t = 16 * kTick;
+  EXPECT_NEAR(s.body(0).velocity.x, a * t, kPushVelocityTolerance);
+  EXPECT_NEAR(s.body(1).velocity.x, a * t, kPushVelocityTolerance);
+  EXPECT_NEAR(s.body(1).position.x - (0.75 + kPushGap), a * t * t / 2, kPushPositionTolerance);
+  EXPECT_NEAR(s.body(1).position.x - s.body(0).position.x, 0.75, kPushPositionTolerance);
+}
+
+TEST(PlanarSystem, TwoDiscsPushedTogetherUnderOneFrictionReachTheClosedFormVelocity) {
+  // Both discs under friction k = 2 /s: pushed together, dv/dt = F / (m1 + m2) - k v, so
+  // v(T) = F / ((m1 + m2) k) (1 - e^{-kT}) and the distance is F / ((m1 + m2) k) (T - (1 - e^{-kT}) / k):
+  // with F = 16 N, m1 + m2 = 3 kg, T = 1 s: 2.306 m/s and 1.514 m.
+  PlanarSystem s;
+  const double k = 2.0;
+  s.add_body({.radius = 0.3, .mass = 1.0, .friction = k, .restitution = 0.5}, {0, 0});
+  s.add_body({.radius = 0.45, .mass = 2.0, .friction = k, .restitution = 0.5}, {0.75 + kPushGap, 0});
+  const Vec2 thrust{16, 0};
+  for (int i = 0; i < 16; ++i) s.advance({&thrust, 1}, kTick);
+  const double terminal = 16.0 / (3.0 * k), t = 16 * kTick;
+  const double v = terminal * (1 - std::exp(-k * t)), x = terminal * (t - (1 - std::exp(-k * t)) / k);
+  EXPECT_NEAR(s.body(0).velocity.x, v, kPushVelocityTolerance);
+  EXPECT_NEAR(s.body(1).velocity.x, v, kPushVelocityTolerance);
+  EXPECT_NEAR(s.body(1).position.x - (0.75 + kPushGap), x, kPushPositionTolerance);
+}
+
 TEST(PlanarSystem, ADiscBouncesOffABoxAsTheSingleDiscDoes) {
   // Frictionless, 2 m/s east at a box face 1 m away (centre to face minus radius 0.3): after the
   // contact the velocity is -e times what it was, as PlanarDisc gives.
