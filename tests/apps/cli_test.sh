@@ -224,6 +224,15 @@ python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["config"]["physics"]
 python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["config"]["physics"]; assert "debris" not in p, p' "$tmp/force-1/summary.json" && pass || fail "a run without debris records some"
 expect_error "debris in servo" "rolling debris needs the force dynamics" simulate --debris on
 expect_error "debris not on or off" "--debris must be on or off, got 'maybe'" simulate --dynamics force --debris maybe
+# Pursuing enemies: replay bit-identically on any --jobs, recorded in the summary; servo and a
+# world without pursuers refuse them.
+for j in 1 2; do
+  "$rpb" run --world rg --dynamics force --pursuit on --runs 3 --episodes-per-pref 10 --prefs paper --jobs $j --out "$tmp/pursuit-$j" >/dev/null 2>&1 || fail "pursuit run --jobs $j"
+done
+cmp -s "$tmp/pursuit-1/episodes.csv" "$tmp/pursuit-2/episodes.csv" && cmp -s "$tmp/pursuit-1/summary.json" "$tmp/pursuit-2/summary.json" && pass || fail "pursuit differs between --jobs 1 and 2"
+python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["config"]["physics"]["pursuit"]; assert p["kind"]=="enemy" and p["zone_m"]==2.5 and p["speed_m_per_s"]==2, p' "$tmp/pursuit-1/summary.json" && pass || fail "pursuit run summary lacks its pursuit"
+expect_error "pursuit in servo" "pursuing enemies need the force dynamics \(--dynamics force\)$" simulate --world rg --pursuit on
+expect_error "pursuit not on or off" "--pursuit must be on or off, got 'maybe'" simulate --world rg --dynamics force --pursuit maybe
 
 # Scenario files: values, command-line overrides, the record in outputs, line-precise errors.
 cat >"$tmp/s.json" <<'JSON'
