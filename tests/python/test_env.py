@@ -286,6 +286,22 @@ def test_a_scenario_file_gives_the_world_and_its_seed_and_keywords_override_it(r
     assert str(e.value) == cli_error(rpb_exe, "simulate", "--scenario", str(bad)) and ":2:" in str(e.value)
 
 
+def test_a_map_keyword_replaces_the_map_a_scenario_names(tmp_path):
+    # The scenario's map is read with it (outputs record its contents); a map= keyword replaces
+    # both the name and those contents, as --map does on the command line.
+    small = tmp_path / "small.map"
+    small.write_text("world dst\nmap\nS.\n.T\nend\nat 1 1 value=2\n")
+    scenario = tmp_path / "s.json"
+    scenario.write_text('{"world": "dst", "backend": "grid", "map": "small.map"}\n')
+    small_states = rpb.make("dst", backend="grid", map=small).observation_space.n
+    assert rpb.make("dst", scenario=scenario).observation_space.n == small_states
+    other = tmp_path / "other.map"
+    other.write_text("world dst\nmap\nS..\n..T\n...\nend\nat 1 2 value=3\n")
+    other_states = rpb.make("dst", backend="grid", map=other).observation_space.n
+    assert other_states != small_states
+    assert rpb.make("dst", scenario=scenario, map=other).observation_space.n == other_states
+
+
 def test_wrong_types_are_one_line_errors():
     env = rpb.make("dst", backend="grid")
     env.reset(seed=0)
