@@ -347,10 +347,10 @@ int run_physical(const ExperimentArgs& a) {
   // The loss is measured over the scale's window of episodes at each preference's end, so a
   // preference needs at least that many (docs/experiments.md, "physical").
   if (a.episodes > 0 && a.episodes < scale->window)
-    throw std::invalid_argument(
-        fmt::format("experiment physical needs --episodes-per-pref of at least {} at scale {} (its window of {} "
-                    "episodes), got {}",
-                    scale->window, scale->name, scale->window, a.episodes));
+    throw std::invalid_argument(fmt::format(
+        "experiment physical needs --episodes-per-pref of at least {} at scale {} (its window of {} "
+        "episodes), got {}",
+        scale->window, scale->name, scale->window, a.episodes));
   const std::vector<std::string> worlds =
       a.world == "all" ? paper_worlds() : std::vector<std::string>{a.world};
   for (const auto& w : worlds) world_definition(w);

@@ -55,7 +55,8 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
   // `--drift none` alone clears the drift a scenario gave (docs/worlds.md, "Phenomena and physical drift").
   if (!drift_cleared(args))
     for (const std::string& d : args.drift) {
-      if (d == "none") throw std::invalid_argument("--drift none clears the drift and takes no other --drift");
+      if (d == "none")
+        throw std::invalid_argument("--drift none clears the drift and takes no other --drift");
       options.drift.push_back(parse_drift(d));
     }
   if (args.debris != "on" && args.debris != "off")
