@@ -337,9 +337,38 @@ const std::vector<std::string>& physical_algorithms() {
   return algorithms;
 }
 
+// A folder experiment physical may replace: none, an empty one, or an earlier physical
+// comparison's (results.json saying so, runs.csv, nothing else). Anything else is the user's.
+void check_physical_folder(const std::string& out) {
+  if (const std::string problem = output_folder_problem(out); !problem.empty())
+    throw std::runtime_error(problem);
+  const fs::path dir(out);
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    bool ours = name == "runs.csv" && e.is_regular_file(ec);
+    if (name == "results.json" && e.is_regular_file(ec))
+      if (const auto text = read_text(e.path())) {
+        const auto json = nlohmann::ordered_json::parse(*text, nullptr, false);
+        ours = json.is_object() && json.value("experiment", "") == "physical";
+      }
+    if (!ours)
+      throw std::runtime_error(
+          fmt::format("'{}' holds '{}', which is not an experiment physical's; it replaces only its own "
+                      "folders: use another",
+                      quote_path(out), quote_path(name)));
+  }
+}
+
 int run_physical(const ExperimentArgs& a) {
   if (!a.shard.empty() || a.phase != "both" || !a.sweeps.empty())
     throw std::invalid_argument("experiment physical takes no --shard, --phase or --sweeps");
+  // Force dynamics is a Bullet-backend mode (docs/experiments.md, "physical").
+  if (a.backend != "bullet")
+    throw std::invalid_argument(fmt::format(
+        "experiment physical runs the force dynamics of the bullet backend; backend '{}' does not apply",
+        excerpt(a.backend)));
   const std::optional<Scale> scale = scale_named(a.scale);
   if (!scale)
     throw std::invalid_argument(
@@ -355,6 +384,7 @@ int run_physical(const ExperimentArgs& a) {
       a.world == "all" ? paper_worlds() : std::vector<std::string>{a.world};
   for (const auto& w : worlds) world_definition(w);
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  check_physical_folder(a.out);
   OutputFolder folder(a.out);
   nlohmann::ordered_json results = {
       {"experiment", "physical"},

@@ -57,7 +57,13 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
     for (const std::string& d : args.drift) {
       if (d == "none")
         throw std::invalid_argument("--drift none clears the drift and takes no other --drift");
-      options.drift.push_back(parse_drift(d));
+      const Drift drift = parse_drift(d);
+      for (const Drift& other : options.drift)
+        if (other.parameter == drift.parameter && other.thruster == drift.thruster)
+          throw std::invalid_argument(
+              fmt::format("--drift '{}' drifts '{}' a second time (one drift per parameter)", excerpt(d),
+                          excerpt(d.substr(0, d.find('=')))));
+      options.drift.push_back(drift);
     }
   if (args.debris != "on" && args.debris != "off")
     throw std::invalid_argument(fmt::format("--debris must be on or off, got '{}'", excerpt(args.debris)));

@@ -68,6 +68,10 @@ gtest_discover_tests(rpb_osmesa_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS osm
 # The MP4 itself, read by ffprobe: faststart, keyframes at most 2 s apart, BT.601 yuv420p tags.
 add_test(NAME render_video_file COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/video_file_test.sh $<TARGET_FILE:rpb>)
 set_tests_properties(render_video_file PROPERTIES LABELS osmesa)
+# The pinned golden runs of the force dynamics (tests/golden/README.md).
+foreach(golden sar-force sar-force-rpb dst-current rg-pursuit)
+  add_test(NAME golden_${golden} COMMAND $<TARGET_FILE:rpb> golden check ${CMAKE_CURRENT_SOURCE_DIR}/golden/${golden}.golden.json)
+endforeach()
 add_test(NAME render_reuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/reuse_test.sh $<TARGET_FILE:rpb>)
 set_tests_properties(render_reuse PROPERTIES LABELS osmesa)
 # The experiment report opened in headless Chromium: images decode, videos play, no console error.
