@@ -1,11 +1,13 @@
 // Pieces of the closed-form planar motion shared by the disc (planar.h) and the system of discs
 // (planar_system.h): the integration of v' = a - k v over a time, and the sweep of a chord against
-// a box grown by a radius (faces and rounded corners). Internal to the physics module.
+// a box grown by a radius (faces and rounded corners), and a disc's contact with a box. Internal to the
+// physics module.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "rpb/physics/planar.h"
 
@@ -68,6 +70,30 @@ inline void corner(Vec2 p, Vec2 d, Vec2 c, double r, Hit& best) {
   if (len == 0) return;
   best.t = t;
   best.normal = {(at.x - c.x) / len, (at.y - c.y) / len};
+}
+
+// The earliest contact of the chord `d` from `p` of a disc of radius `r` with the boxes.
+inline void sweep_boxes(const std::vector<Box2>& boxes, Vec2 p, Vec2 d, double r, Hit& hit) {
+  for (const Box2& b : boxes) {
+    face(p, d, 0, b.min_x - r, -1, b.min_y, b.max_y, hit);
+    face(p, d, 0, b.max_x + r, 1, b.min_y, b.max_y, hit);
+    face(p, d, 1, b.min_y - r, -1, b.min_x, b.max_x, hit);
+    face(p, d, 1, b.max_y + r, 1, b.min_x, b.max_x, hit);
+    corner(p, d, {b.min_x, b.min_y}, r, hit);
+    corner(p, d, {b.max_x, b.min_y}, r, hit);
+    corner(p, d, {b.min_x, b.max_y}, r, hit);
+    corner(p, d, {b.max_x, b.max_y}, r, hit);
+  }
+}
+
+// A disc at a box's face or corner with outward `normal`: set off it by kSkin, its velocity into
+// the box reflected with `restitution`, its acceleration into the box taken by the box's reaction.
+inline void touch_box(Vec2& position, Vec2& velocity, Vec2& accel, Vec2 normal, double restitution) {
+  position = add(position, normal, kSkin);
+  const double vn = dot(velocity, normal);
+  if (vn < 0) velocity = add(velocity, normal, -(1 + restitution) * vn);
+  const double an = dot(accel, normal);
+  if (an < 0) accel = add(accel, normal, -an);
 }
 
 }  // namespace rpb::physics::internal

@@ -10,34 +10,17 @@ namespace rpb::physics {
 using internal::add;
 using internal::corner;
 using internal::dot;
-using internal::face;
 using internal::Hit;
 using internal::integrate;
 using internal::kSkin;
+using internal::sweep_boxes;
+using internal::touch_box;
 
 int PlanarSystem::add_body(const DiscSettings& settings, Vec2 position) {
   bodies_.push_back({.settings = settings, .position = position, .velocity = {}});
   contacts_.push_back(0);
   return size() - 1;
 }
-
-namespace {
-
-// The earliest contact of the chord `d` from `p` of a disc of radius `r` with the boxes.
-void sweep_boxes(const std::vector<Box2>& boxes, Vec2 p, Vec2 d, double r, Hit& hit) {
-  for (const Box2& b : boxes) {
-    face(p, d, 0, b.min_x - r, -1, b.min_y, b.max_y, hit);
-    face(p, d, 0, b.max_x + r, 1, b.min_y, b.max_y, hit);
-    face(p, d, 1, b.min_y - r, -1, b.min_x, b.max_x, hit);
-    face(p, d, 1, b.max_y + r, 1, b.min_x, b.max_x, hit);
-    corner(p, d, {b.min_x, b.min_y}, r, hit);
-    corner(p, d, {b.max_x, b.min_y}, r, hit);
-    corner(p, d, {b.min_x, b.max_y}, r, hit);
-    corner(p, d, {b.max_x, b.max_y}, r, hit);
-  }
-}
-
-}  // namespace
 
 int PlanarSystem::advance(std::span<const Vec2> forces, double seconds, std::span<const Vec2> currents) {
   const std::size_t n = bodies_.size();
@@ -91,12 +74,8 @@ int PlanarSystem::advance(std::span<const Vec2> forces, double seconds, std::spa
     DiscBody& w = bodies_[static_cast<std::size_t>(who)];
     Vec2& aw = accel_[static_cast<std::size_t>(who)];
     if (other < 0) {  // a box: as PlanarDisc
-      w.position = add(w.position, normal, kSkin);
-      const double vn = dot(w.velocity, normal);
-      if (vn < 0) w.velocity = add(w.velocity, normal, -(1 + w.settings.restitution) * vn);
-      const double an = dot(aw, normal);
-      if (an < 0) aw = add(aw, normal, -an);  // the box's reaction
-    } else {                                  // two discs; `normal` points from `other` to `who`
+      touch_box(w.position, w.velocity, aw, normal, w.settings.restitution);
+    } else {  // two discs; `normal` points from `other` to `who`
       DiscBody& o = bodies_[static_cast<std::size_t>(other)];
       Vec2& ao = accel_[static_cast<std::size_t>(other)];
       w.position = add(w.position, normal, kSkin);
