@@ -181,29 +181,27 @@ class Environment final : public World {
 
   // The debris at `fraction` of the last observed action, interpolated as the agent is.
   std::vector<DebrisPose> debris_at(double fraction) const {
-    const auto at = sample_at(fraction);
-    if (!at || at->first >= debris_samples_.size()) {
-      const auto now = motion_.debris();
-      return {now.begin(), now.end()};
-    }
-    std::vector<DebrisPose> out = debris_samples_[at->first];
-    const std::vector<DebrisPose>& before = debris_samples_[at->first - 1];
-    for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
-      out[d].at = lerp(before[d].at, out[d].at, at->second);
-    return out;
+    return poses_at(
+        debris_samples_, motion_.debris(), fraction, [](auto& p) -> auto& { return p.at; });
   }
 
   // The pursuers at `fraction` of the last observed action, interpolated as the agent is.
   std::vector<Point> pursuers_at(double fraction) const {
+    return poses_at(
+        pursuer_samples_, motion_.pursuers(), fraction, [](auto& p) -> auto& { return p; });
+  }
+
+  // Poses recorded at the agent's samples (their points given by `point`), at `fraction` of the
+  // last observed action; `now` where no sample covers it.
+  template <class Pose, class PointOf>
+  std::vector<Pose> poses_at(const std::vector<std::vector<Pose>>& samples, std::span<const Pose> now,
+                             double fraction, PointOf point) const {
     const auto at = sample_at(fraction);
-    if (!at || at->first >= pursuer_samples_.size()) {
-      const auto now = motion_.pursuers();
-      return {now.begin(), now.end()};
-    }
-    std::vector<Point> out = pursuer_samples_[at->first];
-    const std::vector<Point>& before = pursuer_samples_[at->first - 1];
+    if (!at || at->first >= samples.size()) return {now.begin(), now.end()};
+    std::vector<Pose> out = samples[at->first];
+    const std::vector<Pose>& before = samples[at->first - 1];
     for (std::size_t d = 0; d < out.size() && d < before.size(); ++d)
-      out[d] = lerp(before[d], out[d], at->second);
+      point(out[d]) = lerp(point(before[d]), point(out[d]), at->second);
     return out;
   }
 
