@@ -132,6 +132,7 @@ struct Key {
   const char* name;
   const char* option;  // nullptr: a key that holds an object
   std::function<void(const Reader&, const Json&, const std::string&, WorldArgs&)> read;
+  bool force_only = false;  // read by the force dynamics alone: refused under servo
 };
 
 constexpr std::int64_t kMaxInterval = 1'000'000'000;
@@ -149,17 +150,18 @@ std::vector<Key> physics_keys() {
        }},
       {"action_seconds", "--action-seconds", real(&WorldArgs::action_seconds, kActionSecondsRange)},
       {"mass", "--mass", real(&WorldArgs::mass, kMassRange)},
-      {"thrust", "--thrust", real(&WorldArgs::thrust, kNonNegativePhysicalRange)},
-      {"friction", "--friction", real(&WorldArgs::friction, kNonNegativePhysicalRange)},
-      {"restitution", "--restitution", real(&WorldArgs::restitution, kRestitutionRange)},
-      {"direction_noise", "--direction-noise", real(&WorldArgs::direction_noise, kDirectionNoiseRange)},
-      {"magnitude_noise", "--magnitude-noise", real(&WorldArgs::magnitude_noise, kMagnitudeNoiseRange)},
-      {"still_speed", "--still-speed", real(&WorldArgs::still_speed, kNonNegativePhysicalRange)},
-      {"current", "--current", real(&WorldArgs::current, kCurrentRange)},
+      {"thrust", "--thrust", real(&WorldArgs::thrust, kNonNegativePhysicalRange), true},
+      {"friction", "--friction", real(&WorldArgs::friction, kNonNegativePhysicalRange), true},
+      {"restitution", "--restitution", real(&WorldArgs::restitution, kRestitutionRange), true},
+      {"direction_noise", "--direction-noise", real(&WorldArgs::direction_noise, kDirectionNoiseRange), true},
+      {"magnitude_noise", "--magnitude-noise", real(&WorldArgs::magnitude_noise, kMagnitudeNoiseRange), true},
+      {"still_speed", "--still-speed", real(&WorldArgs::still_speed, kNonNegativePhysicalRange), true},
+      {"current", "--current", real(&WorldArgs::current, kCurrentRange), true},
       {"velocity_state", "--velocity-state",
        [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
          w.velocity_state = r.boolean(j, key) ? "on" : "off";
-       }},
+       },
+       true},
       {"debris", "--debris",
        [](const Reader& r, const Json& j, const std::string& key, WorldArgs& w) {
          w.debris = r.boolean(j, key) ? "on" : "off";
@@ -445,12 +447,8 @@ namespace {
 const std::vector<std::pair<std::string, std::string>>& force_only_settings() {
   static const std::vector<std::pair<std::string, std::string>> settings = [] {
     std::vector<std::pair<std::string, std::string>> list;
-    for (const Key& k : physics_keys()) {
-      const std::string option = k.option;
-      if (option != "--ticks-per-action" && option != "--action-seconds" && option != "--mass" &&
-          option != "--debris" && option != "--pursuit")
-        list.emplace_back(option, std::string("physics.") + k.name);
-    }
+    for (const Key& k : physics_keys())
+      if (k.force_only) list.emplace_back(k.option, std::string("physics.") + k.name);
     list.emplace_back("--drift", "drift");
     return list;
   }();
