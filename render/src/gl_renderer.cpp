@@ -381,6 +381,7 @@ struct Renderer::Impl {
   GLuint shadow_fbo = 0, shadow_texture = 0;
   GLuint still_fbo = 0, still_texture = 0;  // the still casters' depth alone
   Eigen::Matrix4f light_vp = Eigen::Matrix4f::Identity();
+  double shadow_texels_per_metre = 1;  // the shadow map's resolution on the ground
   // The casters the shadow map holds: a frame whose casters are the same reuses it; one whose
   // still casters are the same copies their depth and draws only the moving ones over it.
   std::vector<DrawItem> casters, last_casters, still, last_still;
@@ -488,6 +489,7 @@ Renderer::Renderer(int width, int height, int rows, int cols, const RenderSettin
     depth_target(s.shadow_texture, s.shadow_fbo);
     depth_target(s.still_texture, s.still_fbo);
     s.settings.shadow_size = n;
+    s.shadow_texels_per_metre = s.light_vp.block<1, 3>(0, 0).norm() * n / 2;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glEnable(GL_DEPTH_TEST);
@@ -518,7 +520,6 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
     std::swap(s.casters, s.last_casters);
     s.shadow_valid = true;
     const int n = s.settings.shadow_size;
-    const double texels_per_metre = s.light_vp.block<1, 3>(0, 0).norm() * n / 2;
     glViewport(0, 0, n, n);
     glUseProgram(s.depth_program);
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -530,8 +531,8 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
         if (still(item) != still_ones) continue;
         const Eigen::Matrix4f mvp = s.light_vp * model_of(item);
         glUniformMatrix4fv(s.u_depth_mvp, 1, GL_FALSE, mvp.data());
-        const Mesh& mesh =
-            s.shapes[static_cast<int>(item.shape)][level_for(round_radius(item, 1.0f) * texels_per_metre)];
+        const Mesh& mesh = s.shapes[static_cast<int>(item.shape)]
+                                   [level_for(round_radius(item, 1.0f) * s.shadow_texels_per_metre)];
         glBindVertexArray(mesh.vao);
         glDrawArrays(GL_TRIANGLES, 0, mesh.count);
       }
@@ -637,7 +638,7 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
     if (s.settings.shadows) {
       // Where moving casters' shadows may fall (grown by three shadow-map texels for the filter),
       // the background again, with every caster's shadow.
-      const double pad = 3 * 2 / (s.light_vp.block<1, 3>(0, 0).norm() * s.settings.shadow_size);
+      const double pad = 3 / s.shadow_texels_per_metre;
       std::vector<PixelRect> rects;
       for (const DrawItem& item : s.last_casters) {
         if (!item.moving) continue;
