@@ -74,7 +74,8 @@ std::function<int()> add_simulate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the run")->check(kCount)->capture_default_str();
   cmd->add_option("--out", args->out,
-                  "CSV file to write (default: stdout); its record goes beside it, in OUT.json (the CSV's name and .json)")
+                  "CSV file to write (default: stdout); its record goes beside it, in OUT.json (the CSV's "
+                  "name and .json)")
       ->check(kPath);
   return [cmd, args]() -> int {
     if (!cmd->parsed()) return -1;
