@@ -284,15 +284,16 @@ struct PixelRect {
   }
 };
 
-// Where on the frame the shadow of `item` can fall: the pixels of everything between the item
-// (grown by `pad` metres) and its shadow on the ground, along the light; the whole frame when part
-// of it lies behind the camera. A surface further from the light than the item along a light ray
-// lies in that volume, since nothing is below the ground.
-PixelRect shadow_footprint(const DrawItem& item, const Eigen::Matrix4f& vp, int width, int height,
-                           double pad) {
+// The pixels of the frame where `item` (scaled by `scale`, its box grown by `pad` metres) can
+// show, and with `shadow` also where its shadow can fall: everything between the item and its
+// shadow on the ground, along the light; the whole frame when part of it lies behind the camera. A
+// surface further from the light than the item along a light ray lies in that volume, since
+// nothing is below the ground.
+PixelRect footprint(const DrawItem& item, const Eigen::Matrix4f& vp, int width, int height, double pad,
+                    bool shadow, float scale = 1.0f) {
   const Eigen::Vector3d light = light_direction();
   // The item's box as turned, bounded along the axes and grown by `pad`.
-  const Eigen::Matrix4f model = model_of(item);
+  const Eigen::Matrix4f model = model_of(item, scale);
   Eigen::AlignedBox3d box;
   for (int corner = 0; corner < 8; ++corner)
     box.extend((model * Eigen::Vector4f((corner & 1) ? 0.5f : -0.5f, (corner & 2) ? 0.5f : -0.5f,
@@ -311,12 +312,33 @@ PixelRect shadow_footprint(const DrawItem& item, const Eigen::Matrix4f& vp, int 
       const double x = (clip.x() / clip.w() * 0.5 + 0.5) * width,
                    y = (clip.y() / clip.w() * 0.5 + 0.5) * height;
       x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+      if (!shadow) break;
     }
   }
   constexpr int kMargin = 2;  // pixels, for the samples of the edge pixels
   auto clamp = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(hi))); };
   return {clamp(std::floor(x0) - kMargin, width), clamp(std::floor(y0) - kMargin, height),
           clamp(std::ceil(x1) + kMargin, width), clamp(std::ceil(y1) + kMargin, height)};
+}
+
+// Adds `r` to a set of rectangles at least kGap pixels apart: the ones nearer to it and it become
+// their bounding rectangle, until none is nearer to another. Drawing scissored to a rectangle may
+// change pixels just outside it (llvmpipe with 4 samples: the column left of it), which must not
+// be pixels of another rectangle (docs/rendering.md, "Speed").
+void add_rect(std::vector<PixelRect>& rects, PixelRect r) {
+  constexpr int kGap = 2;
+  if (r.x1 <= r.x0 || r.y1 <= r.y0) return;
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < rects.size(); ++i)
+      if (rects[i].overlaps(PixelRect{r.x0 - kGap, r.y0 - kGap, r.x1 + kGap, r.y1 + kGap})) {
+        r.add(rects[i]);
+        rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(i));
+        merged = true;
+        break;
+      }
+  }
+  rects.push_back(r);
 }
 
 // Mesa's rasteriser allocates and frees blocks of megabytes for every frame; glibc hands such
@@ -350,10 +372,11 @@ GLuint frame_target(int samples, int width, int height) {
   return fbo;
 }
 
-// What the background holds: the ground, the opaque items that stay still, seen from one camera,
-// shadowed by one drawing of the still casters.
+// What the background holds: the ground and the items that stay still, seen from one camera,
+// shadowed by one drawing of the still casters. Two are the same whichever items are see-through.
 struct Background {
-  std::vector<DrawItem> items;
+  std::vector<DrawItem> items;  // opaque (alpha 1)
+  std::vector<char> faded;      // per item: see-through in the frame (not compared)
   Eigen::Matrix4d view = Eigen::Matrix4d::Zero(), projection = Eigen::Matrix4d::Zero();
   Colour ground, lines;
   std::uint64_t still_shadows = 0;
@@ -386,12 +409,15 @@ struct Renderer::Impl {
   // still casters are the same copies their depth and draws only the moving ones over it.
   std::vector<DrawItem> casters, last_casters, still, last_still;
   bool shadow_valid = false, still_valid = false;
-  std::uint64_t still_drawings = 0;  // how many times the still casters' depth was drawn
+  std::uint64_t still_drawings = 0;      // how many times the still casters' depth was drawn
+  std::vector<PixelRect> moving_texels;  // the shadow map's texels the moving casters drew into
   // The background (ground and still opaque items) drawn once into its own framebuffer with the
   // still casters' shadows, copied at the start of each frame whose background is the same.
   GLuint background_fbo = 0;
   Background background, last_background, kept_background;
   bool background_valid = false;
+  std::vector<PixelRect> kept_rects;   // the frame's pixels each kept item can cover
+  std::vector<std::uint8_t> kept_rgb;  // the kept background resolved, as the image's rows
   std::string gl_renderer;
 
   ~Impl() {
@@ -514,8 +540,10 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   s.casters.clear();
   if (s.settings.shadows)
     for (const DrawItem& item : list.items)
-      if (item.z + item.sz / 2 >= 0.05)
-        s.casters.push_back(item);  // flat things cast no shadow worth the time
+      if (item.z + item.sz / 2 >= 0.05) {  // flat things cast no shadow worth the time
+        s.casters.push_back(item);
+        s.casters.back().alpha = 1.0f;  // a see-through item casts its shadow all the same
+      }
   if (s.settings.shadows && !(s.shadow_valid && s.casters == s.last_casters)) {
     std::swap(s.casters, s.last_casters);
     s.shadow_valid = true;
@@ -547,17 +575,23 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
       glClear(GL_DEPTH_BUFFER_BIT);
       draw_depth(true);
       ++s.still_drawings;
+      s.moving_texels.assign(1, PixelRect{0, 0, n, n});
     }
+    // The map holds the still casters' depth but where the moving casters of its last drawing
+    // were: the still depth is copied back there (everywhere after the still casters changed).
     glBindFramebuffer(GL_READ_FRAMEBUFFER, s.still_fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.shadow_fbo);
-    glBlitFramebuffer(0, 0, n, n, 0, 0, n, n, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    for (const PixelRect& r : s.moving_texels)
+      glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    s.moving_texels.clear();
+    for (const DrawItem& item : s.last_casters)
+      if (!still(item)) add_rect(s.moving_texels, footprint(item, s.light_vp, n, n, 0, false));
     glBindFramebuffer(GL_FRAMEBUFFER, s.shadow_fbo);
     draw_depth(false);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
   // 2. The scene.
-  const GLuint target = s.scene_fbo;
   glViewport(0, 0, w, h);
   glClearColor(0.12f, 0.13f, 0.16f, 1.0f);
   glClearStencil(0);
@@ -601,133 +635,194 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
     draw_mesh(s.lines, Eigen::Matrix4f::Identity(), list.grid_lines, list.grid_lines, 1.0f, 1.0f,
               GL_TRIANGLES);
   };
+  // The background: the ground and the items that stay still, the see-through ones among them
+  // (`faded`: they hide the agent) blended over the rest (docs/rendering.md, "Speed").
   std::vector<const DrawItem*> see_through, riding;
   s.background.items.clear();
+  s.background.faded.clear();
   for (const DrawItem& item : list.items) {
-    if (item.rides_agent)
+    if (item.rides_agent) {
       riding.push_back(&item);
-    else if (item.alpha < 1.0f)
-      see_through.push_back(&item);
-    else if (!item.moving)
-      s.background.items.push_back(item);
-  }
-  s.background.view = camera.view, s.background.projection = camera.projection;
-  s.background.ground = list.ground, s.background.lines = list.grid_lines;
-  s.background.still_shadows = s.still_drawings;
-  // The background is kept once two frames in a row share it (a moving camera never does); a
-  // frame with the kept one copies it and redraws it only where a moving item's shadow may fall.
-  bool keep = s.background_valid && s.background == s.kept_background;
-  if (!keep && s.settings.reuse && s.background == s.last_background) {
-    if (!s.background_fbo) s.background_fbo = frame_target(s.samples, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, s.background_fbo);
-    glBindTexture(GL_TEXTURE_2D, s.still_texture);
-    clear();
-    draw_ground();
-    for (const DrawItem& item : s.background.items) draw_item(item);
-    s.kept_background = s.background;
-    s.background_valid = keep = true;
-  }
-  std::swap(s.background, s.last_background);
-  glBindTexture(GL_TEXTURE_2D, s.shadow_texture);
-  if (keep) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.background_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h,
-                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, target);
-    if (s.settings.shadows) {
-      // Where moving casters' shadows may fall (grown by three shadow-map texels for the filter),
-      // the background again, with every caster's shadow.
-      const double pad = 3 / s.shadow_texels_per_metre;
-      std::vector<PixelRect> rects;
-      for (const DrawItem& item : s.last_casters) {
-        if (!item.moving) continue;
-        PixelRect r = shadow_footprint(item, vp, w, h, pad);
-        for (bool merged = true; merged;) {  // rects that overlap become one
-          merged = false;
-          for (std::size_t i = 0; i < rects.size(); ++i)
-            if (rects[i].overlaps(r)) {
-              r.add(rects[i]);
-              rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(i));
-              merged = true;
-              break;
-            }
-        }
-        if (r.x1 > r.x0 && r.y1 > r.y0) rects.push_back(r);
-      }
-      glEnable(GL_SCISSOR_TEST);
-      for (const PixelRect& r : rects) {
-        glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
-        clear();
-        draw_ground();
-        for (const DrawItem& item : s.kept_background.items) draw_item(item);
-      }
-      glDisable(GL_SCISSOR_TEST);
+      continue;
     }
-    for (const DrawItem& item : list.items)
-      if (item.moving && !item.rides_agent && item.alpha >= 1.0f) draw_item(item);
-  } else {
-    glBindFramebuffer(GL_FRAMEBUFFER, target);
-    clear();
-    draw_ground();
-    for (const DrawItem& item : list.items)
-      if (!item.rides_agent && item.alpha >= 1.0f) draw_item(item);
+    if (item.alpha < 1.0f) see_through.push_back(&item);
+    if (!item.moving) {
+      s.background.items.push_back(item);
+      s.background.items.back().alpha = 1.0f;
+      s.background.faded.push_back(item.alpha < 1.0f ? 1 : 0);
+    }
   }
-  // See-through items back to front, blended, not hiding what lies behind them.
-  if (!see_through.empty()) {
+  if (!see_through.empty()) {  // back to front
     auto distance = [&](const DrawItem* it) {
       return (Eigen::Vector3d(it->x, it->y, it->z) - camera.eye).squaredNorm();
     };
     std::stable_sort(see_through.begin(), see_through.end(),
                      [&](const DrawItem* a, const DrawItem* b) { return distance(a) > distance(b); });
+  }
+  const DrawItem* agent = s.settings.agent_outline ? find_agent(list) : nullptr;
+  s.background.view = camera.view, s.background.projection = camera.projection;
+  s.background.ground = list.ground, s.background.lines = list.grid_lines;
+  s.background.still_shadows = s.still_drawings;
+  const PixelRect whole{0, 0, w, h};
+  glEnable(GL_SCISSOR_TEST);
+  auto scissor = [](const PixelRect& r) { glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0); };
+  // Convert the rectangles `rects` of OSMesa's buffer (rows from the bottom) into `rgb` (rows
+  // from the top, three bytes a pixel).
+  auto read_back = [&](const std::vector<PixelRect>& rects, std::vector<std::uint8_t>& rgb) {
+    glFinish();
+    for (const PixelRect& r : rects)
+      for (int y = r.y0; y < r.y1; ++y) {
+        const std::uint8_t* src = &s.rgba[(static_cast<std::size_t>(y) * w + r.x0) * 4];
+        std::uint8_t* dst = &rgb[(static_cast<std::size_t>(h - 1 - y) * w + r.x0) * 3];
+        for (int x = r.x0; x < r.x1; ++x, src += 4, dst += 3)
+          dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+      }
+  };
+  // Copies the rectangles `rects` of one framebuffer into another: all buffers, or the colour
+  // resolved into OSMesa's buffer.
+  auto copy = [&](const std::vector<PixelRect>& rects, GLuint from, GLuint to, GLbitfield buffers) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    for (const PixelRect& r : rects) {
+      scissor(r);
+      glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, buffers, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, to);
+  };
+  constexpr GLbitfield kAll = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT;
+  // The ground and the opaque background items in the rectangles `rects` of the bound framebuffer.
+  auto draw_opaque_background = [&](const std::vector<PixelRect>& rects) {
+    for (const PixelRect& r : rects) {
+      scissor(r);
+      clear();
+      draw_ground();
+      for (std::size_t i = 0; i < s.kept_background.items.size(); ++i)
+        if (!s.kept_background.faded[i] && s.kept_rects[i].overlaps(r)) draw_item(s.kept_background.items[i]);
+    }
+  };
+  // See-through items back to front, blended, not hiding what lies behind them; `still_only`:
+  // those of the background.
+  auto blend = [&](const PixelRect& r, bool still_only, bool culled) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    for (const DrawItem* item : see_through) draw_item(*item);
+    for (const DrawItem* item : see_through)
+      if (!(still_only && item->moving) && (!culled || footprint(*item, vp, w, h, 0, false).overlaps(r)))
+        draw_item(*item);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+  };
+  // The kept frame in `rects`: the opaque background with the still see-through items over it,
+  // resolved and read back.
+  auto compose_kept = [&](const std::vector<PixelRect>& rects) {
+    copy(rects, s.background_fbo, s.scene_fbo, kAll);
+    for (const PixelRect& r : rects) {
+      scissor(r);
+      blend(r, true, true);
+    }
+    copy(rects, s.scene_fbo, 0, GL_COLOR_BUFFER_BIT);
+    read_back(rects, s.kept_rgb);
+  };
+  // The background is kept once two frames in a row share it (a moving camera never does): drawn
+  // into a framebuffer of its own, and composed, resolved and read back as the kept frame. A
+  // still item that turns see-through or opaque again changes them only where it is. A frame
+  // with the kept background is drawn only in the rectangles where something moves or a moving
+  // caster's shadow may fall; the rest of the frame is the kept frame.
+  bool keep = s.background_valid && s.background == s.kept_background;
+  glBindTexture(GL_TEXTURE_2D, s.still_texture);
+  if (!keep && s.settings.reuse && s.background == s.last_background) {
+    if (!s.background_fbo) s.background_fbo = frame_target(s.samples, w, h);
+    s.kept_background = s.background;
+    s.kept_rects.clear();
+    for (const DrawItem& item : s.kept_background.items)
+      s.kept_rects.push_back(footprint(item, vp, w, h, 0, false));
+    glBindFramebuffer(GL_FRAMEBUFFER, s.background_fbo);
+    draw_opaque_background({whole});
+    s.kept_rgb.resize(s.image.rgb.size());
+    compose_kept({whole});
+    s.background_valid = keep = true;
+  } else if (keep && s.background.faded != s.kept_background.faded) {
+    std::vector<PixelRect> changed;
+    for (std::size_t i = 0; i < s.background.faded.size(); ++i)
+      if (s.background.faded[i] != s.kept_background.faded[i]) add_rect(changed, s.kept_rects[i]);
+    s.kept_background.faded = s.background.faded;
+    glBindFramebuffer(GL_FRAMEBUFFER, s.background_fbo);
+    draw_opaque_background(changed);
+    compose_kept(changed);
   }
-  // The agent: its outline on top of everything, and its body seen through what hides it.
-  const DrawItem* agent = find_agent(list);
-  if (agent && s.settings.agent_outline) {
-    const Colour outline{kOutlineColour[0], kOutlineColour[1], kOutlineColour[2]};
-    glEnable(GL_STENCIL_TEST);
-    glDisable(GL_DEPTH_TEST);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glStencilFunc(GL_ALWAYS, 1, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    draw_item(*agent);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glStencilFunc(GL_NOTEQUAL, 1, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    draw_mesh(mesh_of(*agent, kOutlineScale), model_of(*agent, kOutlineScale), outline, outline, 1.0f, 1.0f,
-              GL_TRIANGLES);
-    glDisable(GL_STENCIL_TEST);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_GREATER);
-    glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    draw_mesh(mesh_of(*agent, 1.0f), model_of(*agent), agent->colour, agent->top, 0.5f, kXrayAlpha,
-              GL_TRIANGLES);
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-    if (!riding.empty()) glClear(GL_DEPTH_BUFFER_BIT);  // what the agent carries shows over everything
+  std::swap(s.background, s.last_background);
+  glBindTexture(GL_TEXTURE_2D, s.shadow_texture);
+
+  // The rectangles drawn: the whole frame, or with the kept background those where it is drawn
+  // again (where a moving caster's shadow may fall, grown by three shadow-map texels for the
+  // filter) and those where a moving item is drawn (the agent's with its outline).
+  std::vector<PixelRect> redrawn, drawn;
+  if (keep) {
+    if (s.settings.shadows) {
+      const double pad = 3 / s.shadow_texels_per_metre;
+      for (const DrawItem& item : s.last_casters)
+        if (item.moving) add_rect(redrawn, footprint(item, vp, w, h, pad, true));
+    }
+    drawn = redrawn;
+    for (const DrawItem& item : list.items)
+      if (item.moving)
+        add_rect(drawn, footprint(item, vp, w, h, 0, false, &item == agent ? kOutlineScale : 1.0f));
+    copy(drawn, s.background_fbo, s.scene_fbo, kAll);
+    draw_opaque_background(redrawn);
+  } else {
+    drawn.push_back(whole);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.scene_fbo);
+    scissor(whole);
+    clear();
+    draw_ground();
   }
-  for (const DrawItem* item : riding) draw_item(*item);
-  // 3. Resolve the samples into OSMesa's buffer.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.scene_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  for (const PixelRect& r : drawn) {
+    scissor(r);
+    // An item whose footprint misses the rectangle draws no pixel in it.
+    auto here = [&](const DrawItem& item, float scale = 1.0f) {
+      return !keep || footprint(item, vp, w, h, 0, false, scale).overlaps(r);
+    };
+    for (const DrawItem& item : list.items)
+      if (!item.rides_agent && item.alpha >= 1.0f && (!keep || item.moving) && here(item)) draw_item(item);
+    blend(r, false, keep);
+    // The agent: its outline on top of everything, and its body seen through what hides it.
+    if (agent && here(*agent, kOutlineScale)) {
+      const Colour outline{kOutlineColour[0], kOutlineColour[1], kOutlineColour[2]};
+      glEnable(GL_STENCIL_TEST);
+      glDisable(GL_DEPTH_TEST);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glStencilFunc(GL_ALWAYS, 1, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      draw_item(*agent);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glStencilFunc(GL_NOTEQUAL, 1, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      draw_mesh(mesh_of(*agent, kOutlineScale), model_of(*agent, kOutlineScale), outline, outline, 1.0f, 1.0f,
+                GL_TRIANGLES);
+      glDisable(GL_STENCIL_TEST);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_GREATER);
+      glDepthMask(GL_FALSE);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      draw_mesh(mesh_of(*agent, 1.0f), model_of(*agent), agent->colour, agent->top, 0.5f, kXrayAlpha,
+                GL_TRIANGLES);
+      glDisable(GL_BLEND);
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
+    }
+    if (agent && !riding.empty())
+      glClear(GL_DEPTH_BUFFER_BIT);  // what the agent carries shows over everything
+    for (const DrawItem* item : riding)
+      if (here(*item)) draw_item(*item);
+  }
+  // 3. Resolve the samples of the rectangles drawn into OSMesa's buffer and read them back over
+  // the kept frame.
+  copy(drawn, s.scene_fbo, 0, GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glFinish();
-  // OSMesa's rows run from the bottom; the image's from the top.
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* src = &s.rgba[static_cast<std::size_t>((h - 1 - y) * w) * 4];
-    std::uint8_t* dst = &s.image.rgb[static_cast<std::size_t>(y * w) * 3];
-    for (int x = 0; x < w; ++x, src += 4, dst += 3) dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
-  }
+  if (keep) std::copy(s.kept_rgb.begin(), s.kept_rgb.end(), s.image.rgb.begin());
+  read_back(drawn, s.image.rgb);
   return s.image;
 }
 

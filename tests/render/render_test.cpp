@@ -190,10 +190,11 @@ int mixed_pixels(const Image& image) {
   return n;
 }
 
-// Still boxes and cylinders, a moving sphere passing among them (its shadow falls on the ground and
-// on them), then a still box taken away: frames drawn with what the last ones kept (the still
-// casters' depth, the background) have the very bytes of frames drawn whole, with and without
-// multisampling, from the oblique and the top view.
+// Still boxes and cylinders, the agent (a moving sphere, outlined) passing among them (its shadow
+// falls on the ground and on them), a still cylinder see-through for three frames (it hides the
+// agent) and opaque again, then a still box taken away: frames drawn with what the last ones kept
+// (the still casters' depth, the background) have the very bytes of frames drawn whole, with and
+// without multisampling, from the oblique and the top view.
 TEST(Renderer, WhatIsKeptBetweenFramesChangesNoPixel) {
   DrawList still{.rows = 6, .cols = 6, .ground = {0.8f, 0.8f, 0.7f}, .grid_lines = {0.4f, 0.4f, 0.4f}};
   for (int i = 0; i < 4; ++i)
@@ -207,8 +208,10 @@ TEST(Renderer, WhatIsKeptBetweenFramesChangesNoPixel) {
   std::vector<DrawList> frames;
   for (int k = 0; k < 8; ++k) {
     DrawList f = still;
+    if (k >= 3 && k <= 5) f.items[2].alpha = 0.35f;  // see-through, then opaque again
     if (k >= 6) f.items.erase(f.items.begin() + 1);  // a still body gone: what was kept is redrawn
     f.items.push_back({.shape = Shape::kSphere,
+                       .kind = BodyKind::kAgent,
                        .x = 0.5 + 0.6 * k,
                        .y = 3.2,
                        .z = 0.4,
@@ -217,6 +220,7 @@ TEST(Renderer, WhatIsKeptBetweenFramesChangesNoPixel) {
                        .sz = 0.8,
                        .colour = {0.1f, 0.3f, 0.9f},
                        .top = {0.1f, 0.3f, 0.9f},
+                       .agent = true,
                        .moving = true});
     frames.push_back(f);
     if (k == 2) frames.push_back(f);  // a frame the same as the last

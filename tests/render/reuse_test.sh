@@ -15,7 +15,7 @@ check() {
   "$rpb" render "$@" --width 320 --height 240 --frames "$dir/b" --out "$dir/b.mp4" --no-reuse >/dev/null
   local n differ
   n=$(find "$dir/a" -name '*.png' | wc -l)
-  differ=$(diff -rq "$dir/a" "$dir/b" | wc -l)
+  differ=$(diff -rq "$dir/a" "$dir/b" | wc -l || true)
   if [ "$n" -lt 50 ] || [ "$differ" -ne 0 ]; then
     echo "FAIL: $differ of $n frames differ: $*"
     failed=1
