@@ -26,6 +26,7 @@ import io
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -248,11 +249,60 @@ def main():
     if not m:
         fail(f"--size '{a.size}' must be WIDTHxHEIGHT")
     size = (int(m.group(1)), int(m.group(2)))
+    if any(v < 16 or v > 8192 or v % 2 for v in size):
+        fail(f"--size '{a.size}' must be even and 16 to 8192 pixels per side")
+    if not (os.path.isfile(a.rpb) and os.access(a.rpb, os.X_OK)):
+        fail(f"no rpb executable at '{a.rpb}' (scripts/build.sh builds it; --rpb names another)")
+    try:
+        known = [w["world"] for w in json.loads(subprocess.run([a.rpb, "worlds", "--json"], capture_output=True,
+                                                             text=True, check=True).stdout)]
+    except (OSError, ValueError, KeyError, TypeError, subprocess.CalledProcessError) as e:
+        fail(f"'{a.rpb} worlds --json' did not list the worlds: {e}")
     worlds = a.worlds.split(",") if a.worlds else plan.get("worlds", [])
+    for w in worlds:
+        if w not in known:
+            fail(f"unknown world '{w}' (expected one of {', '.join(known)})")
     algorithms = a.algorithms.split(",") if a.algorithms else ALGORITHMS
+    for algo in algorithms:
+        if algo not in ALGORITHMS:
+            fail(f"unknown algorithm '{algo}' (expected one of {', '.join(ALGORITHMS)})")
     backend = plan.get("backend", "grid")
     figures = os.path.join(folder, "figures")
-    os.makedirs(os.path.join(a.out, "videos"), exist_ok=True)
+    # The report is built in a folder of its own beside OUT and takes OUT's place only once whole:
+    # a run that fails leaves an existing report as it was, and no partial one.
+    out = os.path.normpath(a.out)
+    parent = os.path.dirname(os.path.abspath(out))
+    if os.path.exists(out) and not os.path.isdir(out):
+        fail(f"--out '{a.out}' is a file, not a folder")
+    if os.path.isdir(out) and os.listdir(out) and not os.path.isfile(os.path.join(out, "index.html")):
+        fail(f"--out '{a.out}' holds files but no report: give a new folder or a report's")
+    if not os.path.isdir(parent):
+        fail(f"cannot write '{a.out}': folder '{parent}' does not exist")
+    try:
+        staging = tempfile.mkdtemp(prefix="." + os.path.basename(out) + ".partial-", dir=parent)
+    except OSError as e:
+        fail(f"cannot write '{a.out}': {e.strerror}")
+    try:
+        figure_count = write_report(a, folder, plan, worlds, algorithms, backend, figures, size, staging)
+        if os.path.isdir(out):
+            old = staging + ".old"
+            os.rename(out, old)
+            os.rename(staging, out)
+            shutil.rmtree(old)
+        else:
+            os.rename(staging, out)
+    except OSError as e:
+        fail(f"cannot write '{a.out}': {e.strerror or e}")
+    finally:
+        if os.path.isdir(staging):
+            shutil.rmtree(staging, ignore_errors=True)
+    print(f"wrote {os.path.join(a.out, 'index.html')} ({figure_count} figures, "
+          f"{len(worlds) * len(algorithms)} videos)")
+
+
+def write_report(a, folder, plan, worlds, algorithms, backend, figures, size, out):
+    """Writes the page and its videos into the folder `out`; returns how many figures it holds."""
+    os.makedirs(os.path.join(out, "videos"))
 
     body = [f"<h1>Experiment report: {html.escape(os.path.basename(os.path.normpath(folder)))}</h1>"]
     body.append("<p class=note>" + html.escape(
@@ -272,6 +322,10 @@ def main():
     if os.path.isfile(verdicts):
         with open(verdicts) as f:
             body.append("<section id=verdicts>" + markdown(f.read()) + "</section>")
+    else:
+        body.append("<p class=note>No verdicts: this folder has no figures/verdicts.md (on an "
+                    "<code>rpb experiment all</code> folder, <code>scripts/verdicts.py DIR --out "
+                    "DIR/figures/verdicts.md</code> writes it).</p>")
 
     pngs = sorted(n for n in os.listdir(figures) if n.endswith(".png")) if os.path.isdir(figures) else []
     if pngs:
@@ -296,7 +350,7 @@ def main():
                             " (learned in another layout than the CCS drawn: its set is not drawn there)")
                 name = f"{world}-{algo}.mp4"
                 returns, source = film(a.rpb, folder, world, algo, policy, own, backend,
-                                       os.path.join(a.out, "videos", name), size, a.train_episodes)
+                                       os.path.join(out, "videos", name), size, a.train_episodes)
                 achieved[algo] = returns
                 if policy and not own_note:
                     learned[algo] = learned_values(a.rpb, world, policy, own, tmp)
@@ -328,12 +382,9 @@ def main():
     page = ("<!doctype html>\n<html lang=en><head><meta charset=utf-8>"
             f"<title>rpb report: {html.escape(os.path.basename(os.path.normpath(folder)))}</title>"
             f"<style>{STYLE}</style></head><body>\n" + "\n".join(body) + "\n</body></html>\n")
-    tmp_page = os.path.join(a.out, ".index.html.partial")
-    with open(tmp_page, "w") as f:
+    with open(os.path.join(out, "index.html"), "w") as f:
         f.write(page)
-    os.replace(tmp_page, os.path.join(a.out, "index.html"))
-    print(f"wrote {os.path.join(a.out, 'index.html')} ({len(pngs)} figures, "
-          f"{len(worlds) * len(algorithms)} videos)")
+    return len(pngs)
 
 
 if __name__ == "__main__":

@@ -34,6 +34,29 @@ fi
 [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "expected one error line, got: $(cat "$dir/err")"
 [ ! -e "$dir/none/index.html" ] || fail "a page was written for a bad folder"
 
+# Bad runs: one line, non-zero exit; one that fails while filming leaves the report there as it was
+# and nothing half-written beside it.
+one_line_failure() {  # WHAT ARGS...
+  local what=$1
+  shift
+  if /usr/bin/python3 "$src/scripts/report.py" "$@" 2>"$dir/err" >/dev/null; then fail "$what was accepted"; fi
+  [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "$what: expected one error line, got: $(cat "$dir/err")"
+}
+before=$(cd "$dir/exp/report" && find . -type f -exec md5sum {} + | sort)
+printf '#!/usr/bin/env bash\n[ "$1" = render ] && { echo "render failed" >&2; exit 1; }\nexec "%s" "$@"\n' "$rpb" \
+  >"$dir/failing-rpb"
+chmod +x "$dir/failing-rpb"
+one_line_failure "a report whose filming fails" "$dir/exp" --out "$dir/exp/report" --rpb "$dir/failing-rpb" \
+  --worlds dst --algorithms sql --size 320x240
+one_line_failure "an unknown algorithm" "$dir/exp" --out "$dir/exp/report" --rpb "$rpb" --algorithms sql,nope
+one_line_failure "an odd size" "$dir/exp" --out "$dir/exp/report" --rpb "$rpb" --size 321x240
+one_line_failure "a missing rpb" "$dir/exp" --out "$dir/exp/report" --rpb "$dir/no-such-rpb"
+touch "$dir/a-file"
+one_line_failure "--out naming a file" "$dir/exp" --out "$dir/a-file" --rpb "$rpb"
+[ "$(cd "$dir/exp/report" && find . -type f -exec md5sum {} + | sort)" = "$before" ] ||
+  fail "a failed run changed the existing report"
+[ -z "$(find "$dir/exp" -maxdepth 1 -name '.report.partial-*')" ] || fail "a failed run left a partial report"
+
 page="$dir/exp/report/index.html"
 [ -s "$page" ] || fail "no page"
 # The check runs in the page: the script is added to a copy beside it, so the videos' relative
