@@ -106,6 +106,12 @@ std::vector<PixelBox> place_labels(const std::vector<PixelLabel>& labels, const 
     int baseline = 0;
     const cv::Size size = cv::getTextSize(l.text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
     const int w = size.width + 2 * kPad, h = size.height + baseline + 2 * kPad;
+    // An anchor out of the picture (off the frame, or under the band by more than a plate, as in
+    // the follow view): no plate, which pushed into the frame would float over something else.
+    if (l.x < 0 || l.x >= width || l.y < band - h || l.y >= height) {
+      placed.push_back({l.x, l.y, l.x, l.y});
+      continue;
+    }
     auto box_at = [&](int cx, int bottom) {
       return PixelBox{cx - w / 2, bottom - h, cx - w / 2 + w, bottom};
     };
@@ -160,9 +166,16 @@ void draw_hud(Image& image, const Hud& hud) {
     cv::Mat top = m(cv::Rect(0, 0, image.width, hud_band_height(image.height, lines)));
     top *= 0.3;  // darken behind the text
   }
-  for (int i = 0; i < lines; ++i)
-    cv::putText(m, hud.lines[static_cast<std::size_t>(i)], {8, line * (i + 1)}, cv::FONT_HERSHEY_SIMPLEX,
-                scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  // A line wider than the image (a narrow panel of a comparison) is drawn smaller, to fit.
+  constexpr int kLeft = 8;
+  for (int i = 0; i < lines; ++i) {
+    const std::string& text = hud.lines[static_cast<std::size_t>(i)];
+    int baseline = 0;
+    const int wide = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
+    const double fitted = wide > image.width - 2 * kLeft ? scale * (image.width - 2 * kLeft) / wide : scale;
+    cv::putText(m, text, {kLeft, line * (i + 1)}, cv::FONT_HERSHEY_SIMPLEX, fitted, cv::Scalar(255, 255, 255),
+                1, cv::LINE_AA);
+  }
   const std::vector<PixelBox> boxes = place_labels(hud.labels, hud.avoid, image.width, image.height, lines);
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const PixelBox& b = boxes[i];

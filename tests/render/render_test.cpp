@@ -89,6 +89,22 @@ TEST(Hud, TextIsDrawnInTheTopBand) {
   EXPECT_EQ(changed_below, 0);
 }
 
+// A panel of a four-way comparison at 1280x720 is 320 px wide: a HUD line longer than that is
+// drawn smaller, whole, from the left margin to the right one, not cut off at the edge.
+TEST(Hud, ALineWiderThanThePanelIsDrawnSmallerToFit) {
+  Image image = solid(320, 720, 128);
+  draw_hud(image, {.lines = {std::string(60, 'M')}});  // a glyph with strokes at both sides, 60 times
+  auto bright_in = [&](int x0, int x1) {
+    int n = 0;
+    for (int y = 0; y < 40; ++y)
+      for (int x = x0; x < x1; ++x) n += image.pixel(x, y)[0] > 200;
+    return n;
+  };
+  EXPECT_EQ(bright_in(320 - 6, 320), 0);  // nothing runs off the right edge
+  EXPECT_GT(bright_in(240, 312), 20);     // the line reaches across the panel
+  EXPECT_GT(bright_in(0, 80), 20);
+}
+
 TEST(VideoWriter, WritesAnMp4ThatReadsBackWithItsFramesAndSize) {
   const std::string path = temp("solid.mp4");
   VideoWriter writer(path, 320, 240, 25);
@@ -361,6 +377,28 @@ TEST(Hud, LabelsNeverOverlapAndStayInTheFrame) {
             << labels[i].text << " and " << labels[j].text << " at " << w;
     }
   }
+}
+
+// The follow view sees part of the world: a treasure off the frame, or well under the HUD's band,
+// has no plate (pushed into the frame, it floated over bare rock); one in the picture has its plate.
+TEST(Hud, ALabelAnchoredOutOfThePictureHasNoPlate) {
+  const int band = hud_band_height(480, 5);
+  const std::vector<PixelLabel> labels = {
+      {"74", -5, 300}, {"124", 640, 300}, {"50", 300, 480}, {"24", 300, band - 40}, {"8", 300, 300}};
+  const std::vector<PixelBox> boxes = place_labels(labels, {}, 640, 480, 5);
+  ASSERT_EQ(boxes.size(), labels.size());
+  for (std::size_t i = 0; i + 1 < boxes.size(); ++i)
+    EXPECT_TRUE(boxes[i].x0 == boxes[i].x1 && boxes[i].y0 == boxes[i].y1) << labels[i].text;
+  const PixelBox& in = boxes.back();
+  EXPECT_GT(in.x1 - in.x0, 5);
+  EXPECT_GE(in.y0, band);
+  EXPECT_LE(in.y1, 301);  // above its anchor
+  Image image = solid(640, 480, 128);
+  draw_hud(image, {.labels = {labels[0], labels[1], labels[2]}});
+  int changed = 0;
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) changed += image.pixel(x, y)[0] != 128;
+  EXPECT_EQ(changed, 0);
 }
 
 TEST(Hud, AnAttackFlashesTheFrameEdge) {

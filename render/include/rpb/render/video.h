@@ -50,7 +50,9 @@ struct Hud {
 int hud_band_height(int height, int lines);
 
 /// Where draw_hud puts each label's plate (in the order given): inside the frame and below the
-/// band of `lines` lines where it can be, no two overlapping, none over an `avoid` box.
+/// band of `lines` lines where it can be, no two overlapping, none over an `avoid` box. A label
+/// anchored out of the picture (off the frame, or under the band by more than its plate's height)
+/// gets an empty box: no plate.
 std::vector<PixelBox> place_labels(const std::vector<PixelLabel>& labels, const std::vector<PixelBox>& avoid,
                                    int width, int height, int lines);
 
