@@ -262,7 +262,15 @@ class Film {
     if (t - last_attack_ >= 0 && t - last_attack_ < kFlashSeconds)
       hud.flash = static_cast<float>(1 - (t - last_attack_) / kFlashSeconds);
     for (const SceneLabel& l : list.labels) {
-      const Eigen::Vector2d p = camera.project(l.x, l.y, l.z);
+      Eigen::Vector2d p = camera.project(l.x, l.y, l.z);
+      if (vs_.view == View::kTop) {
+        // Seen from above, a plate over its anchor covers the object: it goes on the cell's
+        // upper edge on the screen instead, over the cell beyond.
+        for (const double dy : {-0.5, 0.5}) {
+          const Eigen::Vector2d q = camera.project(l.x, l.y + dy, l.z);
+          if (q.y() < p.y()) p = q;
+        }
+      }
       hud.labels.push_back({l.text, static_cast<int>(p.x()), static_cast<int>(p.y())});
     }
     if (const DrawItem* a = find_agent(list)) {

@@ -210,6 +210,21 @@ void write_png(const std::string& path, const Image& image) {
   }
 }
 
+Image read_png(const std::string& path) {
+  cv::Mat bgr;
+  try {
+    bgr = cv::imread(path, cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    bgr.release();
+  }
+  if (bgr.empty()) throw VideoError(fmt::format("cannot read PNG '{}'", path));
+  Image image{.width = bgr.cols,
+              .height = bgr.rows,
+              .rgb = std::vector<std::uint8_t>(static_cast<std::size_t>(bgr.cols) * bgr.rows * 3)};
+  cv::cvtColor(bgr, wrap(image), cv::COLOR_BGR2RGB);
+  return image;
+}
+
 struct VideoWriter::Impl {
   cv::VideoWriter writer;
   cv::Mat bgr;  // each frame converted into the same buffer (a fresh one page-faults every frame)

@@ -165,6 +165,45 @@ std::string bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// Seen from above, a treasure's value plate sits on the cell beyond it on the screen, so that
+// every chest shows: the upper half of each chest on the screen is the chest's gold, not a dark plate
+// (with the plates centred over the chests, 7 of the 10 were hidden).
+TEST(Film, TopViewLabelsLeaveTheChestsInSight) {
+  auto world = make_world({.name = "dst", .backend = Backend::kGrid});
+  const std::string frames = temp("frames-top");
+  fs::remove_all(frames);
+  const EpisodeJob job{.policy = [](int, Rng&) { return static_cast<int>(kEast); },
+                       .algorithm = "scripted",
+                       .preference = Vector{{0.5, 0.5}},
+                       .episodes = 1,
+                       .seed = 3};
+  film(*world, job,
+       {.width = 640,
+        .height = 480,
+        .fps = 4,
+        .out = temp("top.mp4"),
+        .frames_dir = frames,
+        .view = View::kTop});
+  world->reset(3);
+  const Snapshot snap = world->snapshot();
+  const DrawList list = extract_draw_list(snap);
+  const Camera cam = top_view(list.rows, list.cols, 640, 480, hud_band_height(480, 5) / 480.0);
+  // Three steps east: the agent has left the cell above the first chest, where its label goes.
+  const Image first = read_png((fs::path(frames) / "frame-000003.png").string());
+  int chests = 0;
+  for (const Body& b : snap.bodies) {
+    if (b.kind != BodyKind::kTreasure) continue;
+    ++chests;
+    // A point of the chest's upper half on the screen (a fifth of a cell up from its centre).
+    Eigen::Vector2d p = cam.project(b.x, b.y - 0.2, 0.3);
+    if (const Eigen::Vector2d q = cam.project(b.x, b.y + 0.2, 0.3); q.y() < p.y()) p = q;
+    const Rgb c = at(first, p);
+    EXPECT_TRUE(c.r > 150 && c.g > 90 && c.b < 100)
+        << "treasure " << b.value << ": " << c.r << "," << c.g << "," << c.b;
+  }
+  EXPECT_EQ(chests, 10);
+}
+
 TEST(Film, SameSeedGivesTheSameFrames) {
   const std::string a = temp("frames-b"), b = temp("frames-c");
   fs::remove_all(a);

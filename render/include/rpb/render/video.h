@@ -67,6 +67,9 @@ void check_video_path(const std::string& path);
 /// Writes an image as a PNG file (atomically); throws VideoError.
 void write_png(const std::string& path, const Image& image);
 
+/// Reads a PNG file (a frame of `--frames`) as an RGB image; throws VideoError.
+Image read_png(const std::string& path);
+
 /// A video file being written.
 class VideoWriter {
  public:
