@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -42,6 +43,28 @@ std::string temporary_for(const std::string& path) {
   return (p.parent_path() /
           fmt::format(".{}.partial-{}{}", p.stem().string(), ::getpid(), p.extension().string()))
       .string();
+}
+
+// Removes the temporaries a killed writer of `path` left beside it (`.STEM.partial-PID.EXT` of a
+// process that no longer runs); a live process's are its own.
+void remove_stale_temporaries(const std::string& path) {
+  const fs::path p(path);
+  const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  const std::string prefix = "." + p.stem().string() + ".partial-";
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t digits = rest.find_first_not_of("0123456789");
+    if (digits == 0 || digits == std::string::npos) continue;
+    const std::string ext = rest.substr(digits);
+    if (ext != ".mp4" && ext != ".avi") continue;
+    const long pid = std::strtol(rest.substr(0, digits).c_str(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code removed;
+    fs::remove(it->path(), removed);
+  }
 }
 
 // Checks that `path` can be written: its folder exists, it is no folder, and a file can be
@@ -245,6 +268,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   Impl& s = *impl_;
   check_video_path(path);
   if (!(fps > 0 && fps <= 240)) throw VideoError(fmt::format("frame rate {} must be in (0, 240]", fps));
+  remove_stale_temporaries(path);
   const std::string ext = fs::path(path).extension().string();
   s.width = width, s.height = height;
   struct Attempt {

@@ -1,6 +1,7 @@
 // The GL backend and the writer, through OSMesa and OpenCV: pixel colours where known objects
 // must appear, videos read back, the HUD, and reproducible frames. Labelled `osmesa` in ctest.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -137,6 +138,30 @@ TEST(VideoWriter, WrongFramesAndUnwritablePathsAreErrorsThatLeaveNothing) {
   EXPECT_FALSE(fs::exists(path));
   for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path()))
     EXPECT_EQ(entry.path().filename().string().find(".wrong.partial"), std::string::npos) << entry.path();
+}
+
+// A writer killed on the way leaves its temporary (`.NAME.partial-PID.mp4`) beside the video: the
+// next writer of that video removes it, and leaves a running process's (here the parent's) alone.
+TEST(VideoWriter, TheNextWriterRemovesAKilledWritersTemporary) {
+  const std::string path = temp("killed.mp4");
+  const fs::path dir = fs::path(path).parent_path();
+  // A process that has ended: a child that exited at once.
+  const pid_t ended = ::fork();
+  if (ended == 0) ::_exit(0);
+  ASSERT_GT(ended, 0);
+  int status = 0;
+  ::waitpid(ended, &status, 0);
+  const fs::path stale = dir / (".killed.partial-" + std::to_string(ended) + ".mp4");
+  const fs::path live = dir / (".killed.partial-" + std::to_string(::getppid()) + ".mp4");
+  const fs::path other = dir / (".killed-not.partial-" + std::to_string(ended) + ".mp4");
+  for (const fs::path& p : {stale, live, other}) std::ofstream(p) << "half";
+  VideoWriter writer(path, 160, 120, 10);
+  writer.write(solid(160, 120, 40));
+  writer.close();
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
+  for (const fs::path& p : {live, other}) fs::remove(p);
 }
 
 VideoResult film_dst(const std::string& name, const std::string& frames) {
