@@ -287,7 +287,11 @@ def main():
         if os.path.isdir(out):
             old = staging + ".old"
             os.rename(out, old)
-            os.rename(staging, out)
+            try:
+                os.rename(staging, out)
+            except OSError:
+                os.rename(old, out)  # the earlier report back in its place
+                raise
             shutil.rmtree(old)
         else:
             os.rename(staging, out)
