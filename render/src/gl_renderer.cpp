@@ -664,6 +664,18 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   s.background.ground = list.ground, s.background.lines = list.grid_lines;
   s.background.still_shadows = s.still_drawings;
   const PixelRect whole{0, 0, w, h};
+  // Where each item drawn over the background (moving, see-through or carried) can show, the
+  // agent's with its outline, computed once a frame; the other items reach the whole frame. An item
+  // drawn in a rectangle it does not reach draws no pixel there, and is left out.
+  std::vector<PixelRect> reach(list.items.size(), whole);
+  for (std::size_t i = 0; i < list.items.size(); ++i) {
+    const DrawItem& item = list.items[i];
+    if (item.moving || item.alpha < 1.0f || item.rides_agent)
+      reach[i] = footprint(item, vp, w, h, 0, false, &item == agent ? kOutlineScale : 1.0f);
+  }
+  auto reaches = [&](const DrawItem& item, const PixelRect& r) {
+    return reach[static_cast<std::size_t>(&item - list.items.data())].overlaps(r);
+  };
   glEnable(GL_SCISSOR_TEST);
   auto scissor = [](const PixelRect& r) { glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0); };
   // Convert the rectangles `rects` of OSMesa's buffer (rows from the bottom) into `rgb` (rows
@@ -702,13 +714,12 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   };
   // See-through items back to front, blended, not hiding what lies behind them; `still_only`:
   // those of the background.
-  auto blend = [&](const PixelRect& r, bool still_only, bool culled) {
+  auto blend = [&](const PixelRect& r, bool still_only) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     for (const DrawItem* item : see_through)
-      if (!(still_only && item->moving) && (!culled || footprint(*item, vp, w, h, 0, false).overlaps(r)))
-        draw_item(*item);
+      if (!(still_only && item->moving) && reaches(*item, r)) draw_item(*item);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   };
@@ -718,7 +729,7 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
     copy(rects, s.background_fbo, s.scene_fbo, kAll);
     for (const PixelRect& r : rects) {
       scissor(r);
-      blend(r, true, true);
+      blend(r, true);
     }
     copy(rects, s.scene_fbo, 0, GL_COLOR_BUFFER_BIT);
     read_back(rects, s.kept_rgb);
@@ -764,9 +775,8 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
         if (item.moving) add_rect(redrawn, footprint(item, vp, w, h, pad, true));
     }
     drawn = redrawn;
-    for (const DrawItem& item : list.items)
-      if (item.moving)
-        add_rect(drawn, footprint(item, vp, w, h, 0, false, &item == agent ? kOutlineScale : 1.0f));
+    for (std::size_t i = 0; i < list.items.size(); ++i)
+      if (list.items[i].moving) add_rect(drawn, reach[i]);
     copy(drawn, s.background_fbo, s.scene_fbo, kAll);
     draw_opaque_background(redrawn);
   } else {
@@ -778,15 +788,12 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   }
   for (const PixelRect& r : drawn) {
     scissor(r);
-    // An item whose footprint misses the rectangle draws no pixel in it.
-    auto here = [&](const DrawItem& item, float scale = 1.0f) {
-      return !keep || footprint(item, vp, w, h, 0, false, scale).overlaps(r);
-    };
     for (const DrawItem& item : list.items)
-      if (!item.rides_agent && item.alpha >= 1.0f && (!keep || item.moving) && here(item)) draw_item(item);
-    blend(r, false, keep);
+      if (!item.rides_agent && item.alpha >= 1.0f && (!keep || item.moving) && reaches(item, r))
+        draw_item(item);
+    blend(r, false);
     // The agent: its outline on top of everything, and its body seen through what hides it.
-    if (agent && here(*agent, kOutlineScale)) {
+    if (agent && reaches(*agent, r)) {
       const Colour outline{kOutlineColour[0], kOutlineColour[1], kOutlineColour[2]};
       glEnable(GL_STENCIL_TEST);
       glDisable(GL_DEPTH_TEST);
@@ -814,7 +821,7 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
     if (agent && !riding.empty())
       glClear(GL_DEPTH_BUFFER_BIT);  // what the agent carries shows over everything
     for (const DrawItem* item : riding)
-      if (here(*item)) draw_item(*item);
+      if (reaches(*item, r)) draw_item(*item);
   }
   // 3. Resolve the samples of the rectangles drawn into OSMesa's buffer and read them back over
   // the kept frame.
