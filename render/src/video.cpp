@@ -37,11 +37,14 @@ cv::Mat to_bgr(const Image& image) {
   return bgr;
 }
 
+// The start of the temporary names beside `path`: `.STEM.partial-`, then a process id and the
+// extension.
+std::string temporary_prefix(const fs::path& path) { return "." + path.stem().string() + ".partial-"; }
+
 // A temporary name beside `path` that keeps its extension (FFmpeg picks the container by it).
 std::string temporary_for(const std::string& path) {
   const fs::path p(path);
-  return (p.parent_path() /
-          fmt::format(".{}.partial-{}{}", p.stem().string(), ::getpid(), p.extension().string()))
+  return (p.parent_path() / fmt::format("{}{}{}", temporary_prefix(p), ::getpid(), p.extension().string()))
       .string();
 }
 
@@ -50,7 +53,7 @@ std::string temporary_for(const std::string& path) {
 void remove_stale_temporaries(const std::string& path) {
   const fs::path p(path);
   const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  const std::string prefix = "." + p.stem().string() + ".partial-";
+  const std::string prefix = temporary_prefix(p);
   std::error_code ec;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
