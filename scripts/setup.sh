@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages rpb needs to build, test and render (Debian 12, as root; the
-# GStreamer plugins write the faststart H.264 videos, docs/rendering.md "The files");
+# GStreamer plugins write the faststart H.264 videos, docs/rendering.md "The files"; the tests
+# read the videos back with ffmpeg's ffprobe and open the report in headless Chromium);
 # `--fuzz` adds clang's libFuzzer for scripts/fuzz.sh, `--lint` clang-format and clang-tidy for
 # scripts/lint.sh.
 set -euo pipefail
@@ -12,6 +13,7 @@ packages=(
   libgtest-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   python3-matplotlib python3-scipy python3-numpy
   pybind11-dev python3-dev python3-pytest python3-pandas
+  ffmpeg chromium
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev); fi
 if [ "${1:-}" = "--lint" ]; then packages+=(clang-format-14 clang-tidy-14); fi
