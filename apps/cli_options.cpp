@@ -111,7 +111,8 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
   cmd.add_option(
       "--drift", args.drift,
       "Force dynamics: a parameter drifting on a schedule, PARAMETER=LOW:HIGH,every=N (friction, thrust, "
-      "mass, current, thruster-east/-west/-north/-south); repeatable; none: no drift, over a scenario's");
+      "mass, current, thruster-east/-west/-north/-south, restitution, debris-mass, debris-grip); "
+      "repeatable; none: no drift, over a scenario's");
   cmd.add_option(
          "--velocity-state", args.velocity_state,
          "Force dynamics: on (the state holds the velocity class still/E/W/N/S) or off (the cell alone)")

@@ -79,24 +79,29 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
 
 namespace {
 
+// In the order of DriftParameter, the thruster's four names in its place.
 constexpr const char* kDriftNames[] = {"friction",      "thrust",        "mass",           "current",
-                                       "thruster-east", "thruster-west", "thruster-north", "thruster-south"};
+                                       "thruster-east", "thruster-west", "thruster-north", "thruster-south",
+                                       "restitution",   "debris-mass",   "debris-grip"};
+constexpr int kThrusterName = 4;  // the first thruster's index in kDriftNames
+constexpr int kDriftNameCount = sizeof kDriftNames / sizeof kDriftNames[0];
 
 }  // namespace
 
 bool drift_cleared(const WorldArgs& args) { return args.drift.size() == 1 && args.drift.front() == "none"; }
 
 std::string drift_name(const Drift& d) {
-  if (d.parameter == DriftParameter::kThruster) return kDriftNames[4 + d.thruster];
-  return kDriftNames[static_cast<int>(d.parameter)];
+  const int p = static_cast<int>(d.parameter), thruster = static_cast<int>(DriftParameter::kThruster);
+  if (p == thruster) return kDriftNames[kThrusterName + d.thruster];
+  return kDriftNames[p < thruster ? p : p + kActionCount - 1];
 }
 
 Drift parse_drift(const std::string& text, const std::string& name_in_messages) {
   const auto bad = [&] {
-    return std::invalid_argument(fmt::format(
-        "{} '{}' must be PARAMETER=LOW:HIGH,every=N (PARAMETER friction, thrust, mass, current or "
-        "thruster-east/-west/-north/-south)",
-        name_in_messages, excerpt(text)));
+    return std::invalid_argument(
+        fmt::format("{} '{}' must be PARAMETER=LOW:HIGH,every=N (PARAMETER friction, thrust, mass, current, "
+                    "thruster-east/-west/-north/-south, restitution, debris-mass or debris-grip)",
+                    name_in_messages, excerpt(text)));
   };
   const auto eq = text.find('='), colon = text.find(':'), comma = text.find(",every=");
   if (eq == std::string::npos || colon == std::string::npos || comma == std::string::npos || !(eq < colon) ||
@@ -105,11 +110,14 @@ Drift parse_drift(const std::string& text, const std::string& name_in_messages) 
   Drift d;
   const std::string name = text.substr(0, eq);
   int index = -1;
-  for (int i = 0; i < 8; ++i)
+  for (int i = 0; i < kDriftNameCount; ++i)
     if (name == kDriftNames[i]) index = i;
   if (index < 0) throw bad();
-  d.parameter = index >= 4 ? DriftParameter::kThruster : static_cast<DriftParameter>(index);
-  d.thruster = index >= 4 ? index - 4 : 0;
+  const bool thruster = index >= kThrusterName && index < kThrusterName + kActionCount;
+  d.parameter = thruster                ? DriftParameter::kThruster
+                : index < kThrusterName ? static_cast<DriftParameter>(index)
+                                        : static_cast<DriftParameter>(index - kActionCount + 1);
+  d.thruster = thruster ? index - kThrusterName : 0;
   const auto low = parse_number(text.substr(eq + 1, colon - eq - 1));
   const auto high = parse_number(text.substr(colon + 1, comma - colon - 1));
   const auto every = parse_count(text.substr(comma + 7));
@@ -121,9 +129,12 @@ Drift parse_drift(const std::string& text, const std::string& name_in_messages) 
   if (!std::isfinite(d.low) || !std::isfinite(d.high) || d.low > d.high)
     throw std::invalid_argument(
         fmt::format("{} '{}' needs finite LOW <= HIGH", name_in_messages, excerpt(text)));
-  if (d.parameter == DriftParameter::kMass && d.low <= 0)
+  if ((d.parameter == DriftParameter::kMass || d.parameter == DriftParameter::kDebrisMass) && d.low <= 0)
     throw std::invalid_argument(
         fmt::format("{} '{}': a mass must stay above 0", name_in_messages, excerpt(text)));
+  if (d.parameter == DriftParameter::kRestitution && d.high > 1)
+    throw std::invalid_argument(
+        fmt::format("{} '{}': a restitution must stay within [0, 1]", name_in_messages, excerpt(text)));
   if (d.parameter != DriftParameter::kCurrent && d.low < 0)
     throw std::invalid_argument(
         fmt::format("{} '{}': {} must stay at or above 0", name_in_messages, excerpt(text), name));

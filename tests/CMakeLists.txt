@@ -17,9 +17,9 @@ add_executable(rpb_tests
   learning/rpb_test.cpp
   learning/sql_test.cpp
   learning/world_batch_test.cpp
-  physics/planar_test.cpp
-  physics/planar_system_test.cpp
+  physics/free_scene_test.cpp
   physics/scene_test.cpp
+  worlds/floor_test.cpp
   worlds/force_test.cpp
   worlds/debris_test.cpp
   worlds/pursuit_test.cpp

@@ -4,26 +4,47 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cassert>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
 namespace rpb::physics {
 namespace {
 
-// Collision groups: every tested pair involves the agent (docs/platform.md: filtering to the agent's
-// pairs makes a tick about 40% cheaper than Bullet's default filtering).
+// Collision groups. In the servo scene every tested pair involves the agent (docs/platform.md:
+// filtering to the agent's pairs makes a tick about 40% cheaper than Bullet's default filtering);
+// in the free scene balls also meet the floor, the solids and each other.
 constexpr int kAgentGroup = 1;
 constexpr int kSolidGroup = 2;
 constexpr int kSensorGroup = 4;
+constexpr int kFloorGroup = 8;
+constexpr int kBallGroup = 16;
+
+// User indices: a sensor's index (>= 0), or one of these; ball i is kFirstBallIndex - i.
 constexpr int kSolidIndex = -1;
+constexpr int kFloorIndex = -2;
+constexpr int kFirstBallIndex = -16;
 
 // Small pools: a scene holds a few dozen bodies, and rebuilding one (on a layout change) with
 // Bullet's default 4096-entry pools costs about ten times more.
 constexpr int kPoolSize = 256;
 
+// The solver's convergence threshold on the squared change of its impulses, N^2 s^2.
+constexpr double kResidual = 1e-12;
+
+// Where a ball out of the simulation waits: far below the floor, each in its own place.
+constexpr double kParkingDepth = -1000.0;
+
+// A ball whose speed stays below these for Bullet's deactivation time (2 s) sleeps until
+// something touches it: a resting body costs no solver work.
+constexpr double kSleepLinear = 0.01;   // m/s
+constexpr double kSleepAngular = 0.02;  // rad/s
+
 btVector3 to_bt(Vec3 v) {
   return {static_cast<btScalar>(v.x), static_cast<btScalar>(v.y), static_cast<btScalar>(v.z)};
 }
+
+Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 btTransform at(Vec3 v) {
   btTransform t;
@@ -39,6 +60,50 @@ btDefaultCollisionConstructionInfo small_pools() {
   return info;
 }
 
+// Bullet's damping multiplies the velocity by (1 - d)^h each tick of h seconds, before the
+// tick's forces are added: d = 1 - e^{-k} decays it as e^{-kh}.
+btScalar damping(double drag) { return static_cast<btScalar>(1 - std::exp(-drag)); }
+
+// The factor a constant force is applied with so that a tick of h seconds under drag k ends at
+// the closed-form velocity v0 e^{-kh} + (F / (m k)) (1 - e^{-kh}): Bullet adds F h / m after the
+// damping, so F is scaled by (1 - e^{-kh}) / (kh) (1 without drag).
+double force_scale(double drag, double h) {
+  const double kh = drag * h;
+  return kh > 0 ? -std::expm1(-kh) / kh : 1.0;
+}
+
+void apply_material(btRigidBody& body, const Material& m) {
+  body.setFriction(static_cast<btScalar>(m.friction));
+  body.setRollingFriction(static_cast<btScalar>(m.rolling_friction));
+  body.setRestitution(static_cast<btScalar>(m.restitution));
+}
+
+void set_mass(btRigidBody& body, double mass) {
+  btVector3 inertia(0, 0, 0);
+  body.getCollisionShape()->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
+  body.setMassProps(static_cast<btScalar>(mass), inertia);
+  body.updateInertiaTensor();
+}
+
+// Puts a dynamic body at rest at `t` with no force and no memory of its motion.
+void rest(btRigidBody& body, const btTransform& t) {
+  body.setWorldTransform(t);
+  body.setInterpolationWorldTransform(t);
+  body.setLinearVelocity(btVector3(0, 0, 0));
+  body.setAngularVelocity(btVector3(0, 0, 0));
+  body.setInterpolationLinearVelocity(btVector3(0, 0, 0));
+  body.setInterpolationAngularVelocity(btVector3(0, 0, 0));
+  body.clearForces();
+}
+
+struct Ball {
+  BallSettings settings;
+  std::unique_ptr<btSphereShape> shape;
+  std::unique_ptr<btRigidBody> body;
+  Vec3 force;  // this tick's force, newtons
+  bool present = false;
+};
+
 }  // namespace
 
 // Members are declared in dependency order: the dynamics world is destroyed first (it cleans the
@@ -52,7 +117,6 @@ struct Scene::Impl {
         agent_shape(static_cast<btScalar>(s.agent_radius)),
         sensor_shape(static_cast<btScalar>(s.sensor_radius)),
         world(&dispatcher, &broadphase, &solver, &config) {
-    world.setGravity(btVector3(0, 0, 0));
     world.setForceUpdateAllAabbs(false);
     world.getDispatchInfo().m_deterministicOverlappingPairs = true;
 
@@ -65,12 +129,35 @@ struct Scene::Impl {
     info.m_linearDamping = 0;
     info.m_angularDamping = 0;
     agent = std::make_unique<btRigidBody>(info);
-    agent->setLinearFactor(btVector3(1, 1, 0));
-    agent->setAngularFactor(0);
     agent->setActivationState(DISABLE_DEACTIVATION);
     agent->setUserIndex(kSolidIndex);
     agent->setWorldTransform(at({0, 0, s.agent_radius}));
-    world.addRigidBody(agent.get(), kAgentGroup, kSolidGroup | kSensorGroup);
+    if (!s.free_agent) {
+      world.setGravity(btVector3(0, 0, 0));
+      agent->setLinearFactor(btVector3(1, 1, 0));
+      agent->setAngularFactor(0);
+      world.addRigidBody(agent.get(), kAgentGroup, kSolidGroup | kSensorGroup);
+      return;
+    }
+    // The free scene (docs/worlds.md, "Force dynamics"): these three solver settings make the
+    // rebound ratio equal the combined restitution at every speed and step (docs/platform.md).
+    world.setGravity(btVector3(0, 0, static_cast<btScalar>(-s.gravity)));
+    btContactSolverInfo& solver_info = world.getSolverInfo();
+    solver_info.m_restitutionVelocityThreshold = 0;
+    solver_info.m_splitImpulse = true;
+    solver_info.m_splitImpulsePenetrationThreshold = static_cast<btScalar>(1e30);
+    // The solver stops iterating once its impulses change by less than this (squared, N^2 s^2):
+    // a lone body's contacts converge in one or two of the ten iterations.
+    solver_info.m_leastSquaresResidualThreshold = static_cast<btScalar>(kResidual);
+    agent->setContactProcessingThreshold(0);
+    agent->setFlags(agent->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);  // a sphere has none
+    apply_material(*agent, s.agent_material);
+    agent->setDamping(damping(s.agent_drag), 0);
+    if (s.continuous) {
+      agent->setCcdMotionThreshold(static_cast<btScalar>(s.agent_radius / 2));
+      agent->setCcdSweptSphereRadius(static_cast<btScalar>(s.agent_radius * 0.9));
+    }
+    world.addRigidBody(agent.get(), kAgentGroup, kSolidGroup | kFloorGroup | kBallGroup);
   }
 
   ~Impl() {
@@ -79,24 +166,61 @@ struct Scene::Impl {
     }
   }
 
-  // Reads which sensors have a penetrating contact point with the agent in the current manifolds.
-  std::uint64_t sensor_contacts() {
-    std::uint64_t mask = 0;
+  // What the agent touches: the penetrating contact points of the agent's current manifolds.
+  Contacts agent_contacts() {
+    Contacts contacts;
     const int manifolds = dispatcher.getNumManifolds();
     for (int m = 0; m < manifolds; ++m) {
       const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-      const btCollisionObject* other =
-          manifold->getBody0() == agent.get() ? manifold->getBody1() : manifold->getBody0();
+      const btCollisionObject* other;
+      if (manifold->getBody0() == agent.get()) {
+        other = manifold->getBody1();
+      } else if (manifold->getBody1() == agent.get()) {
+        other = manifold->getBody0();
+      } else {
+        continue;
+      }
       const int index = other->getUserIndex();
-      if (index < 0) continue;
-      for (int p = 0; p < manifold->getNumContacts(); ++p) {
-        if (manifold->getContactPoint(p).getDistance() < 0) {
-          mask |= std::uint64_t{1} << index;
-          break;
-        }
+      if (index == kFloorIndex) continue;
+      bool touching = false;
+      for (int p = 0; p < manifold->getNumContacts() && !touching; ++p)
+        touching = manifold->getContactPoint(p).getDistance() < 0;
+      if (!touching) continue;
+      if (index >= 0) {
+        contacts.sensors |= std::uint64_t{1} << index;
+      } else if (index == kSolidIndex) {
+        contacts.solid = true;
+      } else {
+        contacts.balls |= std::uint64_t{1} << (kFirstBallIndex - index);
       }
     }
-    return mask;
+    return contacts;
+  }
+
+  // Drops every pair of `body`: its manifolds and their warm-start impulses.
+  void forget_pairs(btRigidBody& body) {
+    broadphase.getOverlappingPairCache()->cleanProxyFromPairs(body.getBroadphaseHandle(), &dispatcher);
+    world.updateSingleAabb(&body);
+  }
+
+  void add_static(btCollisionShape& shape, const btTransform& t, const Material& material, int index,
+                  int group, int mask) {
+    btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, &shape);
+    info.m_friction = static_cast<btScalar>(material.friction);
+    info.m_rollingFriction = static_cast<btScalar>(material.rolling_friction);
+    info.m_restitution = static_cast<btScalar>(material.restitution);
+    auto& body = solids.emplace_back(std::make_unique<btRigidBody>(info));
+    body->setWorldTransform(t);
+    body->setUserIndex(index);
+    if (settings.free_agent) body->setContactProcessingThreshold(0);
+    world.addRigidBody(body.get(), group, mask);
+  }
+
+  void apply_ball_settings(Ball& ball) {
+    const BallSettings& b = ball.settings;
+    set_mass(*ball.body, b.mass);
+    apply_material(*ball.body, b.material);
+    ball.body->setDamping(damping(b.drag), damping(b.drag));
   }
 
   SceneSettings settings;
@@ -106,10 +230,15 @@ struct Scene::Impl {
   btSequentialImpulseConstraintSolver solver;
   btSphereShape agent_shape;
   btSphereShape sensor_shape;
-  std::vector<std::unique_ptr<btBoxShape>> box_shapes;
+  Vec3 agent_force;  // this tick's thrust, newtons
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btTriangleIndexVertexArray>> meshes;
+  std::vector<std::vector<btScalar>> mesh_vertices;
+  std::vector<std::vector<int>> mesh_indices;
   std::unique_ptr<btRigidBody> agent;
   std::vector<std::unique_ptr<btRigidBody>> solids;
   std::vector<std::unique_ptr<btRigidBody>> sensors;
+  std::vector<Ball> balls;
   btDiscreteDynamicsWorld world;
 };
 
@@ -118,15 +247,44 @@ Scene::~Scene() = default;
 Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
-void Scene::add_solid_box(Vec3 center, Vec3 half_extents) {
-  auto& shape = impl_->box_shapes.emplace_back(std::make_unique<btBoxShape>(to_bt(half_extents)));
-  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
-  info.m_friction = 0;
-  info.m_restitution = 0;
-  auto& body = impl_->solids.emplace_back(std::make_unique<btRigidBody>(info));
-  body->setWorldTransform(at(center));
-  body->setUserIndex(kSolidIndex);
-  impl_->world.addRigidBody(body.get(), kSolidGroup, kAgentGroup);
+void Scene::add_solid_box(Vec3 center, Vec3 half_extents, const Material& material) {
+  Impl& s = *impl_;
+  auto& shape = s.shapes.emplace_back(std::make_unique<btBoxShape>(to_bt(half_extents)));
+  s.add_static(*shape, at(center), material, kSolidIndex, kSolidGroup, kAgentGroup | kBallGroup);
+}
+
+void Scene::add_floor_box(Vec3 center, Vec3 half_extents, const Material& material) {
+  Impl& s = *impl_;
+  assert(s.settings.free_agent);
+  auto& shape = s.shapes.emplace_back(std::make_unique<btBoxShape>(to_bt(half_extents)));
+  s.add_static(*shape, at(center), material, kFloorIndex, kFloorGroup, kAgentGroup | kBallGroup);
+}
+
+void Scene::add_floor_plane(double height, const Material& material) {
+  Impl& s = *impl_;
+  assert(s.settings.free_agent);
+  auto& shape = s.shapes.emplace_back(
+      std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), static_cast<btScalar>(height)));
+  btTransform identity;
+  identity.setIdentity();
+  s.add_static(*shape, identity, material, kFloorIndex, kFloorGroup, kAgentGroup | kBallGroup);
+}
+
+void Scene::add_floor_mesh(std::span<const Vec3> vertices, std::span<const int> indices,
+                           const Material& material) {
+  Impl& s = *impl_;
+  assert(s.settings.free_agent && indices.size() % 3 == 0);
+  std::vector<btScalar>& v = s.mesh_vertices.emplace_back();
+  for (const Vec3& p : vertices)
+    v.insert(v.end(), {static_cast<btScalar>(p.x), static_cast<btScalar>(p.y), static_cast<btScalar>(p.z)});
+  std::vector<int>& i = s.mesh_indices.emplace_back(indices.begin(), indices.end());
+  auto& mesh = s.meshes.emplace_back(std::make_unique<btTriangleIndexVertexArray>(
+      static_cast<int>(i.size() / 3), i.data(), static_cast<int>(3 * sizeof(int)),
+      static_cast<int>(vertices.size()), v.data(), static_cast<int>(3 * sizeof(btScalar))));
+  auto& shape = s.shapes.emplace_back(std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true));
+  btTransform identity;
+  identity.setIdentity();
+  s.add_static(*shape, identity, material, kFloorIndex, kFloorGroup, kAgentGroup | kBallGroup);
 }
 
 int Scene::add_sensor(Vec3 center, bool kinematic) {
@@ -155,42 +313,148 @@ void Scene::move_sensor(int sensor, Vec3 center) {
   body.setInterpolationWorldTransform(t);
 }
 
+int Scene::add_ball(const BallSettings& settings) {
+  Impl& s = *impl_;
+  assert(s.settings.free_agent);
+  const int index = static_cast<int>(s.balls.size());
+  if (index >= kMaxBalls) throw std::length_error("a scene holds at most 64 balls");
+  Ball& ball = s.balls.emplace_back();
+  ball.settings = settings;
+  ball.shape = std::make_unique<btSphereShape>(static_cast<btScalar>(settings.radius));
+  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(settings.mass), nullptr,
+                                                ball.shape.get());
+  ball.body = std::make_unique<btRigidBody>(info);
+  s.apply_ball_settings(ball);
+  ball.body->setUserIndex(kFirstBallIndex - index);
+  ball.body->setContactProcessingThreshold(0);
+  ball.body->setFlags(ball.body->getFlags() &
+                      ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);  // a sphere has none
+  ball.body->setSleepingThresholds(static_cast<btScalar>(kSleepLinear), static_cast<btScalar>(kSleepAngular));
+  ball.body->setWorldTransform(at({0, 0, kParkingDepth - 10.0 * index}));
+  s.world.addRigidBody(ball.body.get(), kBallGroup, kAgentGroup | kSolidGroup | kFloorGroup | kBallGroup);
+  ball.body->forceActivationState(DISABLE_SIMULATION);
+  return index;
+}
+
+void Scene::place_ball(int index, Vec3 position, bool present) {
+  Impl& s = *impl_;
+  Ball& ball = s.balls.at(static_cast<std::size_t>(index));
+  ball.present = present;
+  ball.force = {};
+  btRigidBody& body = *ball.body;
+  rest(body, at(present ? position : Vec3{0, 0, kParkingDepth - 10.0 * index}));
+  body.setDeactivationTime(0);
+  body.forceActivationState(present ? ACTIVE_TAG : DISABLE_SIMULATION);
+  s.forget_pairs(body);
+  s.solver.reset();
+}
+
+void Scene::set_ball(int index, const BallSettings& settings) {
+  Ball& ball = impl_->balls.at(static_cast<std::size_t>(index));
+  assert(settings.radius == ball.settings.radius);
+  ball.settings = settings;
+  impl_->apply_ball_settings(ball);
+}
+
+void Scene::set_ball_horizontal_velocity(int index, double vx, double vy) {
+  btRigidBody& body = *impl_->balls.at(static_cast<std::size_t>(index)).body;
+  const btVector3 v = body.getLinearVelocity();
+  body.setLinearVelocity(btVector3(static_cast<btScalar>(vx), static_cast<btScalar>(vy), v.z()));
+  body.activate();
+}
+
+void Scene::set_ball_force(int index, Vec3 force) {
+  impl_->balls.at(static_cast<std::size_t>(index)).force = force;
+}
+
+BodyState Scene::ball(int index) const {
+  const btRigidBody& body = *impl_->balls.at(static_cast<std::size_t>(index)).body;
+  const btTransform& t = body.getWorldTransform();
+  const btQuaternion q = t.getRotation();
+  return {.position = from_bt(t.getOrigin()),
+          .orientation = {q.w(), q.x(), q.y(), q.z()},
+          .velocity = from_bt(body.getLinearVelocity()),
+          .angular_velocity = from_bt(body.getAngularVelocity())};
+}
+
+Vec3 Scene::ball_position(int index) const {
+  return from_bt(impl_->balls.at(static_cast<std::size_t>(index)).body->getWorldTransform().getOrigin());
+}
+
 void Scene::place_agent(Vec3 position) {
   Impl& s = *impl_;
   btRigidBody& agent = *s.agent;
-  const btTransform t = at({position.x, position.y, s.settings.agent_radius});
-  agent.setWorldTransform(t);
-  agent.setInterpolationWorldTransform(t);
-  agent.setLinearVelocity(btVector3(0, 0, 0));
-  agent.setAngularVelocity(btVector3(0, 0, 0));
-  agent.setInterpolationLinearVelocity(btVector3(0, 0, 0));
-  agent.setInterpolationAngularVelocity(btVector3(0, 0, 0));
-  agent.clearForces();
-  // Every pair involves the agent: dropping its pairs drops every manifold and warm-start impulse.
-  s.broadphase.getOverlappingPairCache()->cleanProxyFromPairs(agent.getBroadphaseHandle(), &s.dispatcher);
-  s.world.updateSingleAabb(&agent);
+  rest(agent, at({position.x, position.y, s.settings.free_agent ? position.z : s.settings.agent_radius}));
+  s.agent_force = {};
+  // In the servo scene every pair involves the agent: dropping its pairs drops every manifold and
+  // warm-start impulse. In the free scene place_ball does the same for each ball.
+  s.forget_pairs(agent);
   s.solver.reset();
 }
 
 void Scene::set_agent_velocity(Vec3 velocity) {
-  impl_->agent->setLinearVelocity(to_bt({velocity.x, velocity.y, 0}));
+  impl_->agent->setLinearVelocity(
+      to_bt({velocity.x, velocity.y, impl_->settings.free_agent ? velocity.z : 0}));
 }
 
-Vec3 Scene::agent_position() const {
-  const btVector3& p = impl_->agent->getWorldTransform().getOrigin();
-  return {p.x(), p.y(), p.z()};
+void Scene::set_agent_force(Vec3 force) { impl_->agent_force = force; }
+
+void Scene::set_agent(double mass, const Material& material, double drag) {
+  Impl& s = *impl_;
+  assert(s.settings.free_agent);
+  s.settings.agent_mass = mass;
+  s.settings.agent_material = material;
+  s.settings.agent_drag = drag;
+  set_mass(*s.agent, mass);
+  apply_material(*s.agent, material);
+  s.agent->setDamping(damping(drag), 0);
 }
 
-std::uint64_t Scene::step() {
-  const auto dt = static_cast<btScalar>(impl_->settings.tick_seconds);
-  impl_->world.stepSimulation(dt, 0, dt);
+Vec3 Scene::agent_position() const { return from_bt(impl_->agent->getWorldTransform().getOrigin()); }
+
+BodyState Scene::agent() const {
+  const btRigidBody& body = *impl_->agent;
+  const btQuaternion q = body.getWorldTransform().getRotation();
+  return {.position = agent_position(),
+          .orientation = {q.w(), q.x(), q.y(), q.z()},
+          .velocity = from_bt(body.getLinearVelocity()),
+          .angular_velocity = from_bt(body.getAngularVelocity())};
+}
+
+Vec3 Scene::agent_velocity() const { return from_bt(impl_->agent->getLinearVelocity()); }
+
+Contacts Scene::step() {
+  Impl& s = *impl_;
+  const double h = s.settings.tick_seconds;
+  if (s.settings.free_agent) {
+    // Gravity is a force like the thrust: under drag it takes the same correction, so a body on a
+    // slope also ends each free tick at its closed-form velocity (docs/worlds.md).
+    const double agent_scale = force_scale(s.settings.agent_drag, h);
+    const Vec3 f = s.agent_force;
+    s.agent->setGravity(btVector3(0, 0, static_cast<btScalar>(-s.settings.gravity * agent_scale)));
+    s.agent->applyCentralForce(to_bt({f.x * agent_scale, f.y * agent_scale, f.z * agent_scale}));
+    s.agent_force = {};
+    for (Ball& ball : s.balls) {
+      if (!ball.present) continue;
+      const double scale = force_scale(ball.settings.drag, h);
+      ball.body->setGravity(btVector3(0, 0, static_cast<btScalar>(-s.settings.gravity * scale)));
+      if (ball.force != Vec3{}) {
+        ball.body->applyCentralForce(
+            to_bt({ball.force.x * scale, ball.force.y * scale, ball.force.z * scale}));
+        ball.body->activate();
+        ball.force = {};
+      }
+    }
+  }
+  const auto dt = static_cast<btScalar>(h);
+  s.world.stepSimulation(dt, 0, dt);
   // Bullet detects contacts before it integrates, so these are the tick's starting poses.
-  return impl_->sensor_contacts();
+  return s.agent_contacts();
 }
 
-std::uint64_t Scene::touching() {
+Contacts Scene::touching() {
   impl_->world.performDiscreteCollisionDetection();
-  return impl_->sensor_contacts();
+  return impl_->agent_contacts();
 }
 
 const SceneSettings& Scene::settings() const { return impl_->settings; }

@@ -41,11 +41,11 @@ TEST(Scene, SensorReportsOverlapOnlyWithinTheSumOfRadii) {
   const int near = scene.add_sensor({reach - 0.05, 0, 0.3}, false);
   const int far = scene.add_sensor({0, reach + 0.05, 0.3}, true);
   scene.place_agent({0, 0, 0});
-  EXPECT_EQ(scene.touching(), std::uint64_t{1} << near);
+  EXPECT_EQ(scene.touching().sensors, std::uint64_t{1} << near);
   scene.move_sensor(far, {0, reach - 0.05, 0.3});
-  EXPECT_EQ(scene.touching(), (std::uint64_t{1} << near) | (std::uint64_t{1} << far));
+  EXPECT_EQ(scene.touching().sensors, (std::uint64_t{1} << near) | (std::uint64_t{1} << far));
   scene.move_sensor(far, {0, 3, 0.3});
-  EXPECT_EQ(scene.touching(), std::uint64_t{1} << near);
+  EXPECT_EQ(scene.touching().sensors, std::uint64_t{1} << near);
 }
 
 TEST(Scene, SensorsDoNotPushTheAgent) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -15,7 +16,15 @@
 namespace rpb {
 namespace {
 
-constexpr double kSkinTolerance = 1e-8;  // metres: a contact leaves the discs 1e-9 m apart
+// The agent (r 0.3 m) and a debris ball (r 0.45 m) both rest on the floor, so their centres are
+// 0.15 m apart in height and touch at a horizontal distance of sqrt(0.75^2 - 0.15^2) = 2 sqrt(0.3 x
+// 0.45) = 0.7348 m, still more than half a cell's diagonal (0.7071 m).
+const double kTouching = 2 * std::sqrt(0.3 * 0.45);
+// Bullet finds a contact once the bodies overlap (no speculative contacts, so that rebounds are
+// exact: docs/worlds.md), so a body arriving at speed v sinks up to v h into another within the
+// step before the split impulse pushes it out: at most the agent's terminal speed, 4 m/s, times
+// the step, 1/32 s.
+constexpr double kSkinTolerance = 4.0 / 32;  // metres
 
 WorldOptions sar_force(std::vector<Debris> debris, bool fixed_start = true) {
   WorldOptions o{.name = "sar", .fixed_start = fixed_start};
@@ -55,7 +64,7 @@ TEST(RollingDebris, ADebrisBodyAtACellCentreBlocksThatCell) {
   for (int i = 0; i < 12; ++i) {
     const StepResult r = world->step(kWest);
     EXPECT_NE(cell_at(layout, agent(*world)), blocked_cell) << "action " << i;
-    EXPECT_GE(agent(*world).x, 3.75 - 1e-5) << "action " << i;
+    EXPECT_GE(agent(*world).x, 3 + kTouching - kSkinTolerance) << "action " << i;
     if (r.events & kEventBump) ++bumps;
   }
   EXPECT_TRUE(bumps >= 6);  // pressed against it, the agent touches it on most actions
@@ -90,7 +99,7 @@ TEST(RollingDebris, TheAgentPushesTheWorldsDebrisOutOfItsCellAndThenEntersIt) {
     if (cell_at(layout, agent(*world)) == layout.cell(4, 3)) entered = true;
     d = debris(*world);
     const double gap = std::hypot(d[0].x - agent(*world).x, d[0].y - agent(*world).y);
-    EXPECT_GE(gap, 0.75 - kSkinTolerance) << "action " << i;  // never overlapping
+    EXPECT_GE(gap, kTouching - kSkinTolerance) << "action " << i;  // never overlapping
   }
   EXPECT_EQ(first_bump, 0);  // it touched the debris on its first action
   EXPECT_TRUE(entered);
@@ -174,6 +183,30 @@ TEST(RollingDebris, ASeedReplaysBitIdentically) {
   EXPECT_EQ(first, play(*b, 11));
   EXPECT_EQ(first, play(*a, 11));
   EXPECT_NE(first, play(*a, 12));
+}
+
+TEST(RollingDebris, DriftChangesTheDebrisMassAndNeedsDebris) {
+  // The debris' mass drifts to 10^6 kg from the second episode on: pushed west from the start,
+  // sar's debris at (4, 3) moves in the first episode and stays put (within the 1e-3 m a 16 N push
+  // moves 10^6 kg in an action's contacts) in the second. The grip drifts as a value the world
+  // reports; neither drifts without debris.
+  WorldOptions o = sar_force({});
+  o.debris = true;
+  o.drift = {{.parameter = DriftParameter::kDebrisMass, .low = 1e6, .high = 1e6, .every_episodes = 1}};
+  const auto world = make_world(o);
+  for (int episode = 1; episode <= 2; ++episode) {
+    world->reset(episode == 1 ? std::optional<std::uint64_t>(5) : std::nullopt);
+    EXPECT_EQ(drift_value(world->physics(), o.drift[0]), episode == 1 ? 2.0 : 1e6);
+    for (int i = 0; i < 4; ++i) world->step(kWest);
+    const double moved = 3.0 - debris(*world)[0].x;
+    if (episode == 1)
+      EXPECT_GT(moved, 0.1);
+    else
+      EXPECT_LT(moved, 1e-3);
+  }
+  WorldOptions none = sar_force({});
+  none.drift = o.drift;
+  EXPECT_THROW(make_world(none), std::invalid_argument);
 }
 
 }  // namespace

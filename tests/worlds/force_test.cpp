@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "rpb/worlds/rng.h"
 #include "world_testing.h"
@@ -12,7 +13,14 @@
 namespace rpb {
 namespace {
 
-constexpr double kExact = 1e-12;  // metres: free motion is integrated in closed form
+// Bullet integrates in single precision: positions near 10 m carry about 1e-6 m of rounding.
+constexpr double kFloat = 1e-5;  // metres
+// The force dynamics' Bullet step, seconds (action_seconds / (ticks_per_action * steps_per_tick)).
+constexpr double kStep = 0.25 / (4 * 2);
+// Bullet's semi-implicit Euler ends each step at the closed-form velocity (the drag correction,
+// docs/worlds.md) and moves h v(t_n) per step: the position lags the closed form's integral by at
+// most (h / 2) |v(t) - v(0)| (the trapezoid rule's error, the velocity being monotone here).
+double lag(double dv) { return kStep / 2 * std::abs(dv) + kFloat; }
 
 WorldOptions force_options(const std::string& world, double noise = 0.0) {
   WorldOptions o{.name = world};
@@ -37,12 +45,13 @@ TEST(ForceDynamics, ThrustFromRestMovesTheAnalyticDistanceAndTheStateHoldsCellAn
   EXPECT_EQ(world->reset(1), 0 * kVelocityClasses + 0);  // cell 0, still
   const double a = 16.0, k = 4.0, tau = 0.25;
   auto x = [&](double t) { return (a / k) * (t - (1 - std::exp(-k * t)) / k); };
+  auto v = [&](double t) { return (a / k) * (1 - std::exp(-k * t)); };
   StepResult r = world->step(kEast);
-  EXPECT_NEAR(agent(*world).x, x(tau), kExact);  // 0.37 m: still in cell 0
-  EXPECT_EQ(agent(*world).y, 10.0);
+  EXPECT_NEAR(agent(*world).x, x(tau), lag(v(tau)));  // 0.37 m: still in cell 0
+  EXPECT_NEAR(agent(*world).y, 10.0, kFloat);
   EXPECT_EQ(r.state, 0 * kVelocityClasses + 1 + kEast);  // moving east at 2.5 m/s
   r = world->step(kEast);
-  EXPECT_NEAR(agent(*world).x, x(2 * tau), kExact);  // 1.14 m: cell 1
+  EXPECT_NEAR(agent(*world).x, x(2 * tau), lag(v(2 * tau)));  // 1.14 m: cell 1
   EXPECT_EQ(r.state, 1 * kVelocityClasses + 1 + kEast);
   EXPECT_FALSE(r.events & kEventBump);
 }
@@ -50,10 +59,11 @@ TEST(ForceDynamics, ThrustFromRestMovesTheAnalyticDistanceAndTheStateHoldsCellAn
 TEST(ForceDynamics, AHitOnTheWallIsABlockedMove) {
   const auto world = make_world(force_options("dst"));
   world->reset(1);
-  // North of the surface is the outer wall, its face 0.5 m above the start's centre.
+  // North of the surface is the outer wall, its face 0.5 m above the start's centre: the agent's
+  // centre stops 0.3 m below it, within one step's travel at the 2.5 m/s of its impact.
   const StepResult r = world->step(kNorth);
   EXPECT_TRUE(r.events & kEventBump);
-  EXPECT_LT(agent(*world).y, 10.2);
+  EXPECT_LT(agent(*world).y, 10.2 + 2.5 * kStep);
 }
 
 TEST(ForceDynamics, WithoutTheVelocityStateTheStateIsTheRulesState) {
@@ -107,16 +117,17 @@ TEST(ForceDynamics, TheSeaCurrentDisplacesAnIdleAgentAsIntegratedByHand) {
   const auto world = make_world(o);
   world->reset(1);
   world->step(kSouth);
-  EXPECT_EQ(agent(*world).x, 0.0);
+  EXPECT_NEAR(agent(*world).x, 0.0, kFloat);
   const Layout& layout = world->layout();
   world->teleport(layout.cell(5, 6));
   const double k = 4.0, c = 0.5;
   auto x = [&](double t) { return 6.0 + c * (t - (1 - std::exp(-k * t)) / k); };
+  auto v = [&](double t) { return c * (1 - std::exp(-k * t)); };
   world->step(kSouth);
-  EXPECT_NEAR(agent(*world).x, x(0.25), kExact);
+  EXPECT_NEAR(agent(*world).x, x(0.25), lag(v(0.25)));
   world->step(kNorth);
-  EXPECT_NEAR(agent(*world).x, x(0.5), kExact);
-  EXPECT_EQ(agent(*world).y, 5.0);
+  EXPECT_NEAR(agent(*world).x, x(0.5), lag(v(0.5)));
+  EXPECT_NEAR(agent(*world).y, 5.0, kFloat);
 }
 
 TEST(ForceDynamics, ADriftingThrusterWeakensOnItsScheduleAndReplays) {
@@ -133,7 +144,7 @@ TEST(ForceDynamics, ADriftingThrusterWeakensOnItsScheduleAndReplays) {
     if (episode < 3)
       EXPECT_GT(agent(*world).x, 0.3) << episode;
     else
-      EXPECT_EQ(agent(*world).x, 0.0);
+      EXPECT_NEAR(agent(*world).x, 0.0, kFloat);
   }
   // A seeded reset restores the physics the world was built with.
   world->reset(4);
@@ -152,8 +163,36 @@ TEST(ForceDynamics, DriftingFrictionIsDrawnFromTheSeededGeneratorInItsRange) {
   world->reset();
   world->step(kEast);
   const double a = 16.0, k = 0.5, t = 0.25;
-  EXPECT_NEAR(agent(*world).x, (a / k) * (t - (1 - std::exp(-k * t)) / k), kExact);
+  EXPECT_NEAR(agent(*world).x, (a / k) * (t - (1 - std::exp(-k * t)) / k),
+              lag((a / k) * (1 - std::exp(-k * t))));
   EXPECT_THROW(make_world({.name = "dst", .drift = o.drift}), std::invalid_argument);  // servo
+}
+
+TEST(ForceDynamics, AfterARestitutionDriftTheAgentMovesAsInAWorldBuiltWithTheDrawnValue) {
+  // Restitution drifts to 0 from the second episode on. Without noise dst's episodes all start
+  // at rest at the start, and placing the bodies forgets everything before, so the second
+  // episode's poses, thrusting north into the wall and then east, are bit for bit those of a world
+  // built with restitution 0, and differ from the first episode's (restitution 0.5).
+  auto poses = [](World& world) {
+    std::vector<double> out;
+    for (const int action : {kNorth, kNorth, kEast, kNorth, kEast})
+      out.push_back((world.step(action), agent(world).y));
+    return out;
+  };
+  WorldOptions o = force_options("dst");
+  o.drift = {{.parameter = DriftParameter::kRestitution, .low = 0, .high = 0, .every_episodes = 1}};
+  const auto drifting = make_world(o);
+  drifting->reset(3);
+  const std::vector<double> before = poses(*drifting);
+  drifting->reset();
+  EXPECT_EQ(drift_value(drifting->physics(), o.drift[0]), 0.0);
+  const std::vector<double> after = poses(*drifting);
+  WorldOptions plain = force_options("dst");
+  plain.physics.force.restitution = 0;
+  const auto built = make_world(plain);
+  built->reset(3);
+  EXPECT_EQ(after, poses(*built));
+  EXPECT_NE(after, before);
 }
 
 TEST(ForceDynamics, RejectsTheGridBackendAndImpossibleParameters) {

@@ -14,8 +14,10 @@
 namespace rpb {
 namespace {
 
-constexpr double kExact = 1e-12;  // metres: straight-line motion at constant speed
-constexpr double kNear = 1e-9;    // metres: following a gliding post
+// Bullet integrates in single precision: a ball driven at constant speed is where the speed puts
+// it within the rounding of positions near 4 m over a few dozen steps.
+constexpr double kExact = 1e-5;  // metres: straight-line motion at constant speed
+constexpr double kNear = 1e-5;   // metres: following a gliding post
 
 // rg in the force dynamics with its enemies pursuing and, with zero thrust, a still agent; the
 // state is the rules' (no velocity class).

@@ -214,8 +214,12 @@ class Environment final : public World {
     const auto pursuers_now = motion_.pursuers();
     const std::span<const Point> chasers =
         pursuers_then.empty() ? pursuers_now : std::span<const Point>(pursuers_then);
-    Snapshot snap{
-        .world = spec_.name, .rows = layout_.rows, .cols = layout_.cols, .episode = episode_, .step = step_};
+    Snapshot snap{.world = spec_.name,
+                  .rows = layout_.rows,
+                  .cols = layout_.cols,
+                  .episode = episode_,
+                  .step = step_,
+                  .floor = layout_.floor};
     std::vector<Body> items;
     for (std::size_t i = 0; i < layout_.items.size(); ++i) {
       const Item& item = layout_.items[i];
@@ -257,7 +261,8 @@ class Environment final : public World {
                              .size_x = 2 * p.radius,
                              .size_y = 2 * p.radius,
                              .size_z = 2 * p.radius,
-                             .moving = true});
+                             .moving = true,
+                             .turn = {p.turn.w, p.turn.x, p.turn.y, p.turn.z}});
     const double d = 2 * options_.physics.agent_radius;
     snap.bodies.push_back({.kind = BodyKind::kAgent,
                            .x = agent.x,
@@ -291,6 +296,15 @@ class Environment final : public World {
           break;
         case DriftParameter::kThruster:
           f.thruster[static_cast<std::size_t>(d.thruster)] = v;
+          break;
+        case DriftParameter::kRestitution:
+          f.restitution = v;
+          break;
+        case DriftParameter::kDebrisMass:
+          for (Debris& body : f.debris) body.mass = v;
+          break;
+        case DriftParameter::kDebrisGrip:
+          for (Debris& body : f.debris) body.grip = v;
           break;
       }
       drew = true;

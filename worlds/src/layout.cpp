@@ -96,4 +96,17 @@ std::vector<std::uint8_t> reachable_cells(const Layout& layout, int from,
   return seen;
 }
 
+double floor_height(const std::vector<Floor>& floor, int rows, int cols, Point p) {
+  if (floor.empty()) return 0.0;
+  Layout grid{.rows = rows, .cols = cols};
+  const int cell = cell_at(grid, p);
+  const Floor& f = floor[static_cast<std::size_t>(cell)];
+  const Point c = cell_center(grid, cell);
+  return f.height + f.rise_x * (p.x - c.x) + f.rise_y * (p.y - c.y);
+}
+
+double floor_height(const Layout& layout, Point p) {
+  return floor_height(layout.floor, layout.rows, layout.cols, p);
+}
+
 }  // namespace rpb

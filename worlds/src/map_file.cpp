@@ -20,6 +20,8 @@ constexpr int kMaxSide = 64;
 constexpr int kMaxItems = 64;
 constexpr std::size_t kMaxPathCells = 4096;  // as many as the cells of the largest grid
 constexpr long kMaxPeriod = 1'000'000;       // actions; far beyond every world's step limit
+constexpr double kMaxFloorHeight = 10.0;     // metres up or down: ten cells
+constexpr double kMaxSlopeDegrees = 45.0;    // steeper than any thrust climbs (16 N on 1 kg: 1.6 g)
 // Values beyond this put the corner weights of a coverage set within 1e-8 of the simplex's
 // corners, closer than corner_weights tells weights apart (about 1e-9).
 constexpr double kMaxValue = 1e8;
@@ -194,8 +196,14 @@ class Parser {
         }
         continue;
       }
+      if (words[0] == "floor") {
+        apply_floor(words, line, col);
+        continue;
+      }
       if (words[0] != "at")
-        fail(line, col, fmt::format("unexpected '{}' (expected 'at ROW COL key=value')", excerpt(words[0])));
+        fail(line, col,
+             fmt::format("unexpected '{}' (expected 'at ROW COL key=value' or 'floor ROW COL ...')",
+                         excerpt(words[0])));
       apply_options(words, line, col);
     }
     if (layout_.world.empty()) fail(line + 1, 1, "missing 'world NAME' line");
@@ -320,6 +328,94 @@ class Parser {
     }
   }
 
+  // floor ROW COL [ROW2 COL2] key=value ...: the cells of the rectangle get the one plane through
+  // `height` at the centre of (ROW, COL), falling by tan(angle) per metre towards `down`.
+  void apply_floor(const std::vector<std::string>& words, int line, int col) {
+    std::size_t w = 1;
+    std::vector<long long> corners;
+    while (w < words.size() && words[w].find('=') == std::string::npos) {
+      const auto v = parse_int(words[w]);
+      if (!v) fail(line, col, fmt::format("expected a row or column but found '{}'", excerpt(words[w])));
+      corners.push_back(*v);
+      ++w;
+    }
+    if (corners.size() != 2 && corners.size() != 4)
+      fail(line, col, "expected 'floor ROW COL [ROW2 COL2] height=H [down=DIRECTION angle=DEGREES]'");
+    if (corners.size() == 2) corners.insert(corners.end(), {corners[0], corners[1]});
+    for (std::size_t i = 0; i < 4; ++i)
+      if (corners[i] < 0 || corners[i] >= (i % 2 == 0 ? layout_.rows : layout_.cols))
+        fail(line, col,
+             fmt::format("cell {},{} is outside the {}x{} grid", corners[i & 2], corners[(i & 2) + 1],
+                         layout_.rows, layout_.cols));
+    double height = 0.0, angle = 0.0;
+    std::optional<double> rise[2];
+    int down = -1;
+    for (; w < words.size(); ++w) {
+      const std::string& kv = words[w];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos)
+        fail(line, col, fmt::format("expected key=value but found '{}'", excerpt(kv)));
+      const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+      const std::optional<double> v = parse_number(value);
+      if (key == "height") {
+        if (!v || !(std::abs(*v) <= kMaxFloorHeight))
+          fail(line, col,
+               fmt::format("height '{}' must be a number of metres within +-{}", excerpt(value),
+                           kMaxFloorHeight));
+        height = *v;
+      } else if (key == "angle") {
+        if (!v || !(*v >= 0 && *v <= kMaxSlopeDegrees))
+          fail(line, col,
+               fmt::format("angle '{}' must be 0 to {} degrees", excerpt(value), kMaxSlopeDegrees));
+        angle = *v;
+      } else if (key == "rise_x" || key == "rise_y") {
+        const double most = std::tan(kMaxSlopeDegrees * 3.141592653589793 / 180.0);
+        if (!v || !(std::abs(*v) <= most))
+          fail(line, col, fmt::format("{} '{}' must be a number within +-{}", key, excerpt(value), most));
+        rise[key == "rise_x" ? 0 : 1] = *v;
+      } else if (key == "down") {
+        static constexpr std::string_view kDirections[] = {"east", "west", "north", "south"};
+        const auto* it = std::find(std::begin(kDirections), std::end(kDirections), value);
+        if (it == std::end(kDirections))
+          fail(line, col, fmt::format("down '{}' must be east, west, north or south", excerpt(value)));
+        down = static_cast<int>(it - std::begin(kDirections));
+      } else {
+        fail(line, col,
+             fmt::format("unknown floor option '{}' (expected height, down, angle, rise_x or rise_y)",
+                         excerpt(key)));
+      }
+    }
+    if (down < 0 && angle > 0) fail(line, col, "a sloped floor needs both down=DIRECTION and angle=DEGREES");
+    if (down >= 0 && (rise[0] || rise[1]))
+      fail(line, col, "a floor takes down and angle or rise_x and rise_y, not both");
+    // The plane falls towards `down`: it rises the other way by tan(angle) per metre.
+    static constexpr double kUp[kActionCount][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+    const double tan_angle = std::tan(angle * 3.141592653589793 / 180.0);
+    const double rx = down < 0 ? rise[0].value_or(0.0) : tan_angle * kUp[down][0];
+    const double ry = down < 0 ? rise[1].value_or(0.0) : tan_angle * kUp[down][1];
+    if (layout_.floor.empty()) layout_.floor.assign(static_cast<std::size_t>(layout_.cell_count()), {});
+    const int r0 = static_cast<int>(std::min(corners[0], corners[2])),
+              r1 = static_cast<int>(std::max(corners[0], corners[2]));
+    const int c0 = static_cast<int>(std::min(corners[1], corners[3])),
+              c1 = static_cast<int>(std::max(corners[1], corners[3]));
+    const Point origin =
+        cell_center(layout_, layout_.cell(static_cast<int>(corners[0]), static_cast<int>(corners[1])));
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        const Point p = cell_center(layout_, layout_.cell(r, c));
+        const double at = height + rx * (p.x - origin.x) + ry * (p.y - origin.y);
+        if (!(std::abs(at) <= kMaxFloorHeight))
+          fail(line, col,
+               fmt::format("the floor of cell {},{} would lie {} m high, beyond +-{}", r, c, at,
+                           kMaxFloorHeight));
+        layout_.floor[static_cast<std::size_t>(layout_.cell(r, c))] = {
+            .height = at, .rise_x = rx, .rise_y = ry};
+      }
+    // A floor flat at 0 everywhere is no floor: the layout reads as the flat map it is.
+    if (std::all_of(layout_.floor.begin(), layout_.floor.end(), [](const Floor& f) { return f == Floor{}; }))
+      layout_.floor.clear();
+  }
+
   std::string_view text_;
   std::string_view source_;
   Layout layout_;
@@ -373,6 +469,12 @@ std::string format_map(const Layout& l) {
     if (item.period != Item{}.period) options += fmt::format(" period={}", item.period);
     if (!options.empty())
       out += fmt::format("at {} {}{}\n", l.row_of(item.cell), l.col_of(item.cell), options);
+  }
+  for (int c = 0; c < static_cast<int>(l.floor.size()); ++c) {
+    const Floor& f = l.floor[static_cast<std::size_t>(c)];
+    if (f == Floor{}) continue;
+    out += fmt::format("floor {} {} height={} rise_x={} rise_y={}\n", l.row_of(c), l.col_of(c), f.height,
+                       f.rise_x, f.rise_y);
   }
   return out;
 }

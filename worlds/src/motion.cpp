@@ -124,12 +124,12 @@ Move BulletMotion::move(int action, std::int64_t step, const TickObserver* obser
     const double speed = std::hypot(vx, vy);
     if (speed > max_speed) vx *= max_speed / speed, vy *= max_speed / speed;
     scene_->set_agent_velocity({vx, vy, 0});
-    const std::uint64_t contacts = scene_->step();
+    const std::uint64_t contacts = scene_->step().sensors;
     (i == 0 ? initial : during) |= contacts;
     if (observer) (*observer)(static_cast<double>(i + 1) / ticks, agent_position());
   }
   move_hazards(static_cast<double>(step + 1));
-  const std::uint64_t final_contacts = scene_->touching();
+  const std::uint64_t final_contacts = scene_->touching().sensors;
   cell_ = cell_at(*layout_, agent_position());
   return {.from = from, .cell = cell_, .touched = final_contacts | (during & ~initial)};
 }
@@ -145,131 +145,208 @@ namespace rpb {
 
 namespace {
 
-physics::DiscSettings disc_settings(const PhysicsSettings& s) {
-  return {.radius = s.agent_radius,
-          .mass = s.agent_mass,
-          .friction = s.force.friction,
-          .restitution = s.force.restitution};
-}
+// The floor's surface: friction 1 and no rolling friction, so that a contact takes the moving
+// body's own (Bullet combines friction f0 f1 and rolling friction r0 f1 + f0 r1); the agent has none
+// (it slides; its drag is its friction, docs/worlds.md), debris have their grip. No rebound.
+// How far walls and obstacles reach below the lowest floor, metres.
+constexpr double kWallDepth = 0.5;
+// Walls, obstacles and pursuers rebound fully and have no friction, so that a contact's
+// restitution is the moving body's own (Bullet multiplies the two).
+constexpr physics::Material kFloor{.friction = 1.0, .rolling_friction = 0.0, .restitution = 0.0};
+constexpr physics::Material kWall{.friction = 0.0, .rolling_friction = 0.0, .restitution = 1.0};
 
 }  // namespace
 
-ForceMotion::ForceMotion(const PhysicsSettings& settings)
-    : settings_(settings), disc_(disc_settings(settings)) {}
+physics::Material ForceMotion::agent_material() const {
+  return {.friction = 0.0, .rolling_friction = 0.0, .restitution = settings_.force.restitution};
+}
+
+physics::BallSettings ForceMotion::debris_ball(const Debris& d) const {
+  return {
+      .radius = d.radius,
+      .mass = d.mass,
+      .material = {.friction = d.grip, .rolling_friction = d.rolling_friction, .restitution = d.restitution},
+      .drag = d.friction};
+}
 
 void ForceMotion::set_physics(const PhysicsSettings& settings) {
   settings_ = settings;
-  disc_.set_settings(disc_settings(settings));
+  if (!scene_) return;
+  scene_->set_agent(settings.agent_mass, agent_material(), settings.force.friction);
+  const std::vector<Debris>& debris = settings.force.debris;
+  for (std::size_t i = 0; i < debris.size(); ++i)
+    scene_->set_ball(static_cast<int>(i), debris_ball(debris[i]));
 }
 
 void ForceMotion::load(const Layout& layout) {
   layout_ = &layout;
-  // The outer wall as BulletMotion builds it (four slabs one cell thick), and the solid cells.
-  const double w = layout.cols, h = layout.rows;
-  std::vector<physics::Box2> boxes{{-1.5, -1.5, w + 0.5, -0.5},
-                                   {-1.5, h - 0.5, w + 0.5, h + 0.5},
-                                   {-1.5, -0.5, -0.5, h - 0.5},
-                                   {w - 0.5, -0.5, w + 0.5, h - 0.5}};
+  const PhysicsSettings& s = settings_;
+  const ForceSettings& f = s.force;
+  scene_.emplace(
+      physics::SceneSettings{.tick_seconds = s.action_seconds / (s.ticks_per_action * f.steps_per_tick),
+                             .agent_radius = s.agent_radius,
+                             .agent_mass = s.agent_mass,
+                             .sensor_radius = s.sensor_radius,
+                             .free_agent = true,
+                             .gravity = f.gravity,
+                             .agent_material = agent_material(),
+                             .agent_drag = f.friction,
+                             .continuous = f.continuous});
+  // The floor, the outer wall (four slabs one cell thick, as the servo scene) and the solid cells,
+  // reaching from below the lowest floor to a metre above the highest.
+  const auto [low, high] = add_floor(layout);
+  const double w = layout.cols, h = layout.rows, z = (low + high) / 2, half = (high - low) / 2;
+  const double cx = (w - 1) / 2, cy = (h - 1) / 2;
+  scene_->add_solid_box({cx, h, z}, {w / 2 + 1, 0.5, half}, kWall);
+  scene_->add_solid_box({cx, -1, z}, {w / 2 + 1, 0.5, half}, kWall);
+  scene_->add_solid_box({w, cy, z}, {0.5, h / 2, half}, kWall);
+  scene_->add_solid_box({-1, cy, z}, {0.5, h / 2, half}, kWall);
   for (int c = 0; c < layout.cell_count(); ++c) {
     if (!layout.is_solid(c)) continue;
     const Point p = cell_center(layout, c);
-    boxes.push_back({p.x - 0.5, p.y - 0.5, p.x + 0.5, p.y + 0.5});
+    scene_->add_solid_box({p.x, p.y, z}, {0.5, 0.5, half}, kWall);
   }
-  system_.set_boxes(boxes);
-  disc_.set_boxes(std::move(boxes));
   centres_.clear();
-  moving_.clear();
-  for (std::size_t i = 0; i < layout.items.size(); ++i) {
-    centres_.push_back(cell_center(layout, layout.items[i].cell));
-    if (layout.items[i].moves()) moving_.push_back(static_cast<int>(i));
-  }
+  for (const Item& item : layout.items) centres_.push_back(cell_center(layout, item.cell));
+  // Balls: the debris first, then the pursuers.
+  for (const Debris& d : f.debris) scene_->add_ball(debris_ball(d));
   slot_.clear();
   pursuer_items_.clear();
-  if (settings_.force.pursuit.zone > 0) {
+  pursuer_balls_ = 0;
+  if (f.pursuit.zone > 0) {
     slot_.assign(layout.items.size(), -1);
-    for (std::size_t i = 0; i < layout.items.size(); ++i)
-      if (layout.items[i].kind == settings_.force.pursuit.kind) {
-        slot_[i] = static_cast<int>(pursuer_items_.size());
-        pursuer_items_.push_back(static_cast<int>(i));
-      }
+    for (std::size_t i = 0; i < layout.items.size(); ++i) {
+      if (layout.items[i].kind != f.pursuit.kind) continue;
+      slot_[i] = static_cast<int>(pursuer_items_.size());
+      pursuer_items_.push_back(static_cast<int>(i));
+      const int ball =
+          scene_->add_ball({.radius = s.sensor_radius, .mass = f.pursuit.mass, .material = kWall});
+      pursuer_balls_ |= std::uint64_t{1} << ball;
+    }
   }
   chase_.assign(pursuer_items_.size(), {});
 }
 
+std::pair<double, double> ForceMotion::add_floor(const Layout& layout) {
+  if (layout.floor.empty()) {
+    scene_->add_floor_plane(0.0, kFloor);
+    return {-kWallDepth, 1.0};
+  }
+  // Each cell's plane as two triangles over its square, and upright faces where two neighbours'
+  // planes part along their common edge (a step up or down).
+  std::vector<physics::Vec3> vertices;
+  std::vector<int> indices;
+  auto corner = [&](int cell, double dx, double dy) {
+    const Point c = cell_center(layout, cell);
+    const Floor& f = layout.floor[static_cast<std::size_t>(cell)];
+    return physics::Vec3{c.x + dx, c.y + dy, f.height + f.rise_x * dx + f.rise_y * dy};
+  };
+  auto quad = [&](physics::Vec3 a, physics::Vec3 b, physics::Vec3 c, physics::Vec3 d) {
+    const int first = static_cast<int>(vertices.size());
+    vertices.insert(vertices.end(), {a, b, c, d});
+    indices.insert(indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+  };
+  double low = 0.0, high = 0.0;
+  for (int cell = 0; cell < layout.cell_count(); ++cell) {
+    const physics::Vec3 sw = corner(cell, -0.5, -0.5), se = corner(cell, 0.5, -0.5);
+    const physics::Vec3 ne = corner(cell, 0.5, 0.5), nw = corner(cell, -0.5, 0.5);
+    quad(sw, se, ne, nw);
+    for (const physics::Vec3& v : {sw, se, ne, nw}) low = std::min(low, v.z), high = std::max(high, v.z);
+    // The east and north neighbours' edges (the west and south ones are theirs to draw).
+    const int east = neighbour(layout, cell, kEast), north = neighbour(layout, cell, kNorth);
+    if (east >= 0) {
+      const physics::Vec3 a = corner(east, -0.5, -0.5), b = corner(east, -0.5, 0.5);
+      if (a.z != se.z || b.z != ne.z) quad(se, a, b, ne);
+    }
+    if (north >= 0) {
+      const physics::Vec3 a = corner(north, -0.5, -0.5), b = corner(north, 0.5, -0.5);
+      if (a.z != nw.z || b.z != ne.z) quad(nw, ne, b, a);
+    }
+  }
+  scene_->add_floor_mesh(vertices, indices, kFloor);
+  return {low - kWallDepth, high + 1.0};
+}
+
+double ForceMotion::rest_height(Point p, double radius) const {
+  // A sphere resting on a plane of gradient (gx, gy) has its centre r along the plane's normal
+  // above the contact: r sqrt(1 + gx^2 + gy^2) above the plane at its own x, y.
+  if (layout_->floor.empty()) return radius;
+  const Floor& f = layout_->floor[static_cast<std::size_t>(cell_at(*layout_, p))];
+  return floor_height(*layout_, p) + radius * std::sqrt(1 + f.rise_x * f.rise_x + f.rise_y * f.rise_y);
+}
+
 void ForceMotion::pursue(double time, double dt) {
   const Pursuit& p = settings_.force.pursuit;
-  const Point agent = agent_position();
+  const int first = static_cast<int>(settings_.force.debris.size());
   for (std::size_t j = 0; j < chase_.size(); ++j) {
     const Item& item = layout_->items[static_cast<std::size_t>(pursuer_items_[j])];
     const Point post = item_position_at(*layout_, item, time);
-    const bool inside = std::hypot(agent.x - post.x, agent.y - post.y) <= p.zone;
-    const Point target = inside ? agent : post;
-    Point& at = chase_[j];
+    const bool inside = std::hypot(agent_.x - post.x, agent_.y - post.y) <= p.zone;
+    const Point target = inside ? agent_ : post;
+    const Point at = chase_[j];
     const double dx = target.x - at.x, dy = target.y - at.y, gap = std::hypot(dx, dy);
-    const double step = p.speed * dt;
-    if (gap <= step) {
-      at = target;
-    } else {
-      at = {at.x + dx * (step / gap), at.y + dy * (step / gap)};
-    }
+    // At the speed, or slower on the last step so as to stop on the target (a post, or the agent's
+    // centre, which the agent's body keeps it from: it stops at the agent's surface).
+    const double speed = gap > 0 ? std::min(p.speed, gap / dt) / gap : 0.0;
+    scene_->set_ball_horizontal_velocity(first + static_cast<int>(j), dx * speed, dy * speed);
+  }
+}
+
+void ForceMotion::read_back(bool turns) {
+  const physics::Vec3 a = scene_->agent_position();
+  agent_ = {a.x, a.y};
+  for (std::size_t i = 0; i < debris_ball_.size(); ++i) {
+    const physics::Vec3 p = scene_->ball_position(debris_ball_[i]);
+    debris_[i].at = {p.x, p.y};
+    if (turns) debris_[i].turn = scene_->ball(debris_ball_[i]).orientation;
+  }
+  const int first = static_cast<int>(settings_.force.debris.size());
+  for (std::size_t j = 0; j < chase_.size(); ++j) {
+    const physics::Vec3 p = scene_->ball_position(first + static_cast<int>(j));
+    chase_[j] = {p.x, p.y};
   }
 }
 
 void ForceMotion::place(int cell, std::int64_t step) {
   cell_ = cell;
   const Point p = cell_center(*layout_, cell);
-  disc_.place({p.x, p.y});
-  if (step == 0)
-    for (std::size_t j = 0; j < chase_.size(); ++j)
-      chase_[j] =
-          item_position_at(*layout_, layout_->items[static_cast<std::size_t>(pursuer_items_[j])], 0.0);
-  const std::vector<Debris>& debris = settings_.force.debris;
-  if (debris.empty()) return;
+  scene_->place_agent({p.x, p.y, rest_height(p, settings_.agent_radius)});
   if (step == 0) {
-    system_.clear_bodies();
-    system_.add_body(disc_.settings(), disc_.position());
+    const std::vector<Debris>& debris = settings_.force.debris;
     debris_.clear();
-    for (const Debris& d : debris) {
-      if (d.row < 0 || d.row >= layout_->rows || d.col < 0 || d.col >= layout_->cols) continue;
-      const int home = layout_->cell(d.row, d.col);
-      if (layout_->is_solid(home) || home == cell) continue;
-      const Point at = cell_center(*layout_, home);
-      system_.add_body({.radius = d.radius,
-                        .mass = d.mass,
-                        .friction = d.friction,
-                        .restitution = settings_.force.restitution},
-                       {at.x, at.y});
+    debris_ball_.clear();
+    for (std::size_t i = 0; i < debris.size(); ++i) {
+      const Debris& d = debris[i];
+      const bool inside = d.row >= 0 && d.row < layout_->rows && d.col >= 0 && d.col < layout_->cols;
+      const int home = inside ? layout_->cell(d.row, d.col) : -1;
+      const bool present = inside && !layout_->is_solid(home) && home != cell;
+      const Point at = present ? cell_center(*layout_, home) : Point{};
+      scene_->place_ball(static_cast<int>(i), {at.x, at.y, present ? rest_height(at, d.radius) : 0.0},
+                         present);
+      if (!present) continue;
       debris_.push_back({.at = at, .radius = d.radius});
+      debris_ball_.push_back(static_cast<int>(i));
     }
-    currents_.assign(static_cast<std::size_t>(system_.size()), {});
-  } else {
-    system_.body(0).position = disc_.position();
-    system_.body(0).velocity = {};
+    const int first = static_cast<int>(debris.size());
+    for (std::size_t j = 0; j < chase_.size(); ++j) {
+      const Item& item = layout_->items[static_cast<std::size_t>(pursuer_items_[j])];
+      chase_[j] = item_position_at(*layout_, item, 0.0);
+      scene_->place_ball(first + static_cast<int>(j),
+                         {chase_[j].x, chase_[j].y, rest_height(chase_[j], settings_.sensor_radius)});
+    }
   }
+  agent_ = p;
 }
 
-physics::Vec2 ForceMotion::current_at(double y) const {
+double ForceMotion::current_at(double y) const {
   // The current flows east, its speed growing with the depth below the top row's centre.
   const double depth = std::max(0.0, static_cast<double>(layout_->rows - 1) - y);
-  return {settings_.force.current_per_depth * depth, 0.0};
-}
-
-int ForceMotion::advance_with_debris(physics::Vec2 force, double dt) {
-  physics::DiscBody& agent = system_.body(0);
-  agent.settings = disc_.settings();  // drift may have changed them
-  for (int i = 0; i < system_.size(); ++i)
-    currents_[static_cast<std::size_t>(i)] = current_at(system_.body(i).position.y);
-  system_.advance({&force, 1}, dt, currents_);
-  disc_.place(agent.position);
-  disc_.set_velocity(agent.velocity);
-  for (int i = 1; i < system_.size(); ++i)
-    debris_[static_cast<std::size_t>(i - 1)].at = {system_.body(i).position.x, system_.body(i).position.y};
-  return system_.contacts(0);
+  return settings_.force.current_per_depth * depth;
 }
 
 int ForceMotion::velocity_class() const {
   if (!settings_.force.velocity_state) return 0;
-  const physics::Vec2 v = disc_.velocity();
+  const physics::Vec3 v = scene_->agent_velocity();
   if (std::hypot(v.x, v.y) < settings_.force.still_speed) return 0;
   if (std::abs(v.x) >= std::abs(v.y)) return v.x > 0 ? 1 + kEast : 1 + kWest;
   return v.y > 0 ? 1 + kNorth : 1 + kSouth;
@@ -277,15 +354,12 @@ int ForceMotion::velocity_class() const {
 
 std::uint64_t ForceMotion::overlaps(double time) const {
   const double reach = settings_.agent_radius + settings_.sensor_radius;
-  const physics::Vec2 a = disc_.position();
   std::uint64_t mask = 0;
   for (std::size_t i = 0; i < centres_.size(); ++i) {
     const Item& item = layout_->items[i];
-    const int slot = slot_.empty() ? -1 : slot_[i];
-    const Point p = slot >= 0      ? chase_[static_cast<std::size_t>(slot)]
-                    : item.moves() ? item_position_at(*layout_, item, time)
-                                   : centres_[i];
-    const double dx = a.x - p.x, dy = a.y - p.y;
+    if (!slot_.empty() && slot_[i] >= 0) continue;
+    const Point p = item.moves() ? item_position_at(*layout_, item, time) : centres_[i];
+    const double dx = agent_.x - p.x, dy = agent_.y - p.y;
     if (dx * dx + dy * dy < reach * reach) mask |= std::uint64_t{1} << i;
   }
   return mask;
@@ -299,32 +373,44 @@ Move ForceMotion::move(int action, std::int64_t step, const TickObserver* observ
   const double angle = kAngle[action] + f.direction_noise * (2 * noise_.uniform() - 1);
   const double thrust = f.thrust * f.thruster[static_cast<std::size_t>(action)] *
                         (1 + f.magnitude_noise * (2 * noise_.uniform() - 1));
-  const physics::Vec2 force{thrust * std::cos(angle), thrust * std::sin(angle)};
+  const double fx = thrust * std::cos(angle), fy = thrust * std::sin(angle);
   const int from = cell_;
   const int ticks = settings_.ticks_per_action;
-  const double dt = settings_.action_seconds / ticks;
+  const int steps = ticks * f.steps_per_tick;
+  const double dt = settings_.action_seconds / steps;
+  const double drag = settings_.agent_mass * f.friction;  // N per m/s of velocity relative to the water
   const std::uint64_t initial = overlaps(static_cast<double>(step));
-  std::uint64_t during = 0;
-  int contacts = 0;
-  for (int i = 0; i < ticks; ++i) {
-    if (f.debris.empty()) {
-      // The current flows east, its speed growing with the depth below the top row's centre.
-      const double depth = std::max(0.0, static_cast<double>(layout_->rows - 1) - disc_.position().y);
-      contacts += disc_.advance(force, dt, {f.current_per_depth * depth, 0.0});
-    } else {
-      contacts += advance_with_debris(force, dt);
-    }
-    if (!chase_.empty()) pursue(static_cast<double>(step) + static_cast<double>(i + 1) / ticks, dt);
-    if (i + 1 < ticks) during |= overlaps(static_cast<double>(step) + static_cast<double>(i + 1) / ticks);
-    if (observer) (*observer)(static_cast<double>(i + 1) / ticks, agent_position());
+  std::uint64_t during = 0, caught = 0;
+  bool collided = false;
+  for (int i = 0; i < steps; ++i) {
+    // The water's drag -m k (v - c) is Bullet's damping -m k v plus the force m k c.
+    scene_->set_agent_force({fx + drag * current_at(agent_.y), fy, 0});
+    if (f.current_per_depth != 0)
+      for (std::size_t d = 0; d < debris_ball_.size(); ++d) {
+        const Debris& body = f.debris[static_cast<std::size_t>(debris_ball_[d])];
+        scene_->set_ball_force(debris_ball_[d],
+                               {body.mass * body.friction * current_at(debris_[d].at.y), 0, 0});
+      }
+    if (!chase_.empty()) pursue(static_cast<double>(step) + static_cast<double>(i + 1) / steps, dt);
+    // Bullet finds contacts at a step's starting poses: the action's contacts are those at the
+    // start of each of its steps (the end of the last one is the next action's start).
+    const physics::Contacts contacts = scene_->step();
+    collided |= contacts.solid || (contacts.balls & ~pursuer_balls_) != 0;
+    caught |= contacts.balls & pursuer_balls_;
+    const bool tick_ends = (i + 1) % f.steps_per_tick == 0;
+    read_back(tick_ends && !debris_ball_.empty());
+    if (!tick_ends) continue;
+    const int tick = (i + 1) / f.steps_per_tick;
+    if (tick < ticks) during |= overlaps(static_cast<double>(step) + static_cast<double>(tick) / ticks);
+    if (observer) (*observer)(static_cast<double>(tick) / ticks, agent_);
   }
-  const std::uint64_t final_contacts = overlaps(static_cast<double>(step + 1));
-  cell_ = cell_at(*layout_, agent_position());
-  return {.from = from,
-          .cell = cell_,
-          .touched = final_contacts | (during & ~initial),
-          .free = true,
-          .collided = contacts > 0};
+  std::uint64_t touched = overlaps(static_cast<double>(step + 1)) | (during & ~initial);
+  for (std::size_t j = 0; j < pursuer_items_.size(); ++j) {
+    const int ball = static_cast<int>(f.debris.size() + j);
+    if (caught & (std::uint64_t{1} << ball)) touched |= std::uint64_t{1} << pursuer_items_[j];
+  }
+  cell_ = cell_at(*layout_, agent_);
+  return {.from = from, .cell = cell_, .touched = touched, .free = true, .collided = collided};
 }
 
 }  // namespace rpb

@@ -27,19 +27,19 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
-#include "rpb/physics/planar.h"
-#include "rpb/physics/planar_system.h"
 #include "rpb/physics/scene.h"
 #include "rpb/worlds/rules.h"
 
 namespace rpb {
 
-/// A debris body where it is: centre (metres) and radius.
+/// A debris body where it is: centre (metres), radius and orientation (it rolls).
 struct DebrisPose {
   Point at;
   double radius = 0.0;
+  physics::Quat turn;
 };
 
 /// The grid reference model.
@@ -115,10 +115,10 @@ class BulletMotion {
 /// The force dynamics.
 class ForceMotion {
  public:
-  explicit ForceMotion(const PhysicsSettings& settings);
+  explicit ForceMotion(const PhysicsSettings& settings) : settings_(settings) {}
   void load(const Layout& layout);
   void seed(std::uint64_t seed) { noise_.seed(seed); }
-  /// Takes new physical settings (drift); the agent's position and velocity are kept.
+  /// Takes new physical settings (drift); the bodies' positions and velocities are kept.
   void set_physics(const PhysicsSettings& settings);
   static int velocity_classes(const PhysicsSettings& s) {
     return s.force.velocity_state ? kVelocityClasses : 1;
@@ -132,37 +132,46 @@ class ForceMotion {
   std::span<const Point> pursuers() const { return chase_; }
   /// Puts the agent at rest at `cell`; at step 0 (an episode's beginning) also lays each debris
   /// body at rest at its cell's centre, leaving out any whose cell is outside the grid, solid or
-  /// `cell` itself.
+  /// `cell` itself, and each pursuer at rest on its post.
   void place(int cell, std::int64_t step);
   Move move(int action, std::int64_t step, const TickObserver* observer = nullptr);
-  Point agent_position() const { return {disc_.position().x, disc_.position().y}; }
+  Point agent_position() const { return agent_; }
   void prefetch() const {}
   Point item_position(const Item& item, std::int64_t step) const {
     return item_position_at(*layout_, item, static_cast<double>(step));
   }
 
  private:
-  // The items the agent overlaps with hazards at `time` (actions since the episode began).
+  // The items the agent overlaps at `time` (actions since the episode began); pursuers excluded
+  // (their contact is Bullet's).
   std::uint64_t overlaps(double time) const;
-  // One tick of `dt` seconds under `force` with the debris: the agent's contacts.
-  int advance_with_debris(physics::Vec2 force, double dt);
-  physics::Vec2 current_at(double y) const;
-  // Moves the pursuers `dt` seconds towards the agent or their posts at `time` (actions).
+  // The current's velocity at height y, m/s east.
+  double current_at(double y) const;
+  // Sets the pursuers' velocities for the next Bullet step, which ends at `time` (actions): towards
+  // the agent's centre, or their posts at that time.
   void pursue(double time, double dt);
+  // Reads the bodies' positions back from the scene, and with `turns` the debris' orientations.
+  void read_back(bool turns);
+  // Adds the layout's floor to the scene; returns the lowest and highest heights walls must span.
+  std::pair<double, double> add_floor(const Layout& layout);
+  // The height of the centre of a sphere of `radius` resting on the floor at `p`, metres.
+  double rest_height(Point p, double radius) const;
+  physics::Material agent_material() const;
+  physics::BallSettings debris_ball(const Debris& d) const;
 
   PhysicsSettings settings_;
   const Layout* layout_ = nullptr;
-  physics::PlanarDisc disc_;
+  std::optional<physics::Scene> scene_;
   Rng noise_;
   std::vector<Point> centres_;  // per item, its cell's centre (moving items: unused)
-  std::vector<int> moving_;     // indices of moving items
   int cell_ = 0;
-  physics::PlanarSystem system_;         // with debris: the agent (body 0) and the debris lying now
-  std::vector<physics::Vec2> currents_;  // scratch: the current at each body of system_
-  std::vector<DebrisPose> debris_;       // the debris of system_ (bodies 1..), where they are
-  std::vector<int> slot_;                // per item, its index in chase_, or -1 (empty: no pursuit)
-  std::vector<int> pursuer_items_;       // per slot, the item
-  std::vector<Point> chase_;             // per slot, where the pursuer is
+  Point agent_;                      // where the agent is, metres
+  std::vector<DebrisPose> debris_;   // per debris body of the settings, where it is (present ones)
+  std::vector<int> debris_ball_;     // per present debris body, its ball in the scene
+  std::uint64_t pursuer_balls_ = 0;  // the balls that are pursuers
+  std::vector<int> slot_;            // per item, its index in chase_, or -1 (empty: no pursuit)
+  std::vector<int> pursuer_items_;   // per slot, the item
+  std::vector<Point> chase_;         // per slot, where the pursuer is
 };
 
 }  // namespace rpb

@@ -57,6 +57,12 @@ double drift_value(const PhysicsSettings& physics, const Drift& drift) {
       return physics.force.current_per_depth;
     case DriftParameter::kThruster:
       return physics.force.thruster[static_cast<std::size_t>(drift.thruster)];
+    case DriftParameter::kRestitution:
+      return physics.force.restitution;
+    case DriftParameter::kDebrisMass:
+      return physics.force.debris.empty() ? 0.0 : physics.force.debris.front().mass;
+    case DriftParameter::kDebrisGrip:
+      return physics.force.debris.empty() ? 0.0 : physics.force.debris.front().grip;
   }
   return 0.0;
 }
@@ -100,21 +106,32 @@ void check_options(const WorldOptions& o) {
           "a drift of mass must stay above 0, of friction, thrust or a thruster at or above 0");
     if (d.parameter == DriftParameter::kThruster && (d.thruster < 0 || d.thruster >= kActionCount))
       throw std::invalid_argument("a drifting thruster is 0 (east) to 3 (south)");
+    if ((d.parameter == DriftParameter::kDebrisMass && d.low <= 0) ||
+        (d.parameter == DriftParameter::kRestitution && d.high > 1))
+      throw std::invalid_argument("a drift of debris mass must stay above 0, of restitution within [0, 1]");
+    const bool debris =
+        d.parameter == DriftParameter::kDebrisMass || d.parameter == DriftParameter::kDebrisGrip;
+    if (debris && !o.debris && p.force.debris.empty())
+      throw std::invalid_argument("a drift of the debris needs rolling debris (--debris on)");
   }
   if ((o.debris || !p.force.debris.empty()) &&
       (p.dynamics != Dynamics::kForce || o.backend == Backend::kGrid))
     throw std::invalid_argument("rolling debris needs the force dynamics (--dynamics force)");
   for (const Debris& d : p.force.debris)
     if (!(d.radius > 0 && d.radius < 0.5) || !(d.mass > 0 && std::isfinite(d.mass)) ||
-        !(d.friction >= 0 && std::isfinite(d.friction)))
+        !(d.friction >= 0 && std::isfinite(d.friction)) || !(d.grip >= 0 && std::isfinite(d.grip)) ||
+        !(d.rolling_friction >= 0 && std::isfinite(d.rolling_friction)) ||
+        !(d.restitution >= 0 && d.restitution <= 1))
       throw std::invalid_argument(
-          "a debris body needs a radius in (0, 0.5) m, a finite mass > 0 and friction >= 0");
+          "a debris body needs a radius in (0, 0.5) m, a finite mass > 0, friction, grip and rolling "
+          "friction >= 0 and a restitution in [0, 1]");
   const Pursuit& chase = p.force.pursuit;
   if ((o.pursuit || chase.zone != 0) && (p.dynamics != Dynamics::kForce || o.backend == Backend::kGrid))
     throw std::invalid_argument("pursuing enemies need the force dynamics (--dynamics force)");
-  if (chase.zone != 0 &&
-      !(chase.zone > 0 && std::isfinite(chase.zone) && chase.speed > 0 && std::isfinite(chase.speed)))
-    throw std::invalid_argument("a pursuit needs a finite zone >= 0 m and a finite speed > 0 m/s");
+  if (chase.zone != 0 && !(chase.zone > 0 && std::isfinite(chase.zone) && chase.speed > 0 &&
+                           std::isfinite(chase.speed) && chase.mass > 0 && std::isfinite(chase.mass)))
+    throw std::invalid_argument(
+        "a pursuit needs a finite zone >= 0 m, a finite speed > 0 m/s and a mass > 0 kg");
   if (p.dynamics != Dynamics::kForce) return;
   if (o.backend == Backend::kGrid) throw std::invalid_argument("force dynamics needs the bullet backend");
   const ForceSettings& f = p.force;
@@ -122,6 +139,10 @@ void check_options(const WorldOptions& o) {
   if (!finite_at_least(f.thrust, 0) || !finite_at_least(f.friction, 0) || !finite_at_least(f.still_speed, 0))
     throw std::invalid_argument("thrust, friction and still speed must be finite and not negative");
   if (!std::isfinite(f.current_per_depth)) throw std::invalid_argument("the current must be finite");
+  if (f.steps_per_tick < 1 || p.ticks_per_action * f.steps_per_tick > kMaxTicksPerAction)
+    throw std::invalid_argument(fmt::format(
+        "steps per tick must be at least 1 and ticks times steps at most {}", kMaxTicksPerAction));
+  if (!finite_at_least(f.gravity, 0)) throw std::invalid_argument("gravity must be finite and not negative");
   for (const double t : f.thruster)
     if (!finite_at_least(t, 0))
       throw std::invalid_argument("thruster factors must be finite and not negative");

@@ -28,6 +28,17 @@ struct Item {
   bool operator==(const Item&) const = default;
 };
 
+/// A cell's floor (docs/worlds.md, "Floors and slopes"): the plane through `height` at the cell's
+/// centre rising by `rise_x` metres per metre east and `rise_y` per metre north. Only the force
+/// dynamics feels it (the agent and the debris slide and roll on it under gravity); the grid model
+/// and the servo controller ignore it.
+struct Floor {
+  double height = 0.0;  ///< Metres, at the cell's centre.
+  double rise_x = 0.0;  ///< dz/dx: metres up per metre east.
+  double rise_y = 0.0;  ///< dz/dy: metres up per metre north.
+  bool operator==(const Floor&) const = default;
+};
+
 /// A world's layout: grid size, solid cells, start cell and objects.
 struct Layout {
   std::string world;                ///< Name of the world the layout belongs to (registry.h).
@@ -36,6 +47,7 @@ struct Layout {
   std::vector<std::uint8_t> solid;  ///< rows*cols flags: 1 where a wall, obstacle or rock is.
   int start = 0;                    ///< The agent's start cell (home in Resource Gathering).
   std::vector<Item> items;          ///< The objects, in map order.
+  std::vector<Floor> floor;         ///< rows*cols floors, or empty: flat at z = 0 everywhere.
 
   int cell_count() const { return rows * cols; }
   int cell(int row, int col) const { return row * cols + col; }
@@ -51,6 +63,12 @@ struct Point {
   double y = 0.0;
   bool operator==(const Point&) const = default;
 };
+
+/// The height of the floor under `p`, metres: the plane of the cell containing it (cell_at).
+double floor_height(const Layout& layout, Point p);
+
+/// The same for a grid of `rows` x `cols` cells with these floors (none: flat at 0).
+double floor_height(const std::vector<Floor>& floor, int rows, int cols, Point p);
 
 /// The four actions, in the order of their indices.
 enum Action : int { kEast = 0, kWest = 1, kNorth = 2, kSouth = 3 };

@@ -84,6 +84,9 @@ struct Body {
   double size_x = 1.0, size_y = 1.0, size_z = 1.0;
   double value = 0.0;   ///< Treasure value; 0 for other kinds.
   bool moving = false;  ///< Whether the body moves during an episode.
+  /// Its orientation as a unit quaternion (w, x, y, z): a rolling debris ball's turn; the identity
+  /// for every other body.
+  std::array<double, 4> turn = {1.0, 0.0, 0.0, 0.0};
   int item = -1;  ///< The layout item it is (index into Layout::items); -1 for walls, solids, home, agent.
   /// The action count of the episode at which the body is lost unless reached first (a waiting
   /// victim's death: it dies on that action); -1 when none.
@@ -99,6 +102,7 @@ struct Snapshot {
   std::int64_t episode = 0;  ///< Episodes begun since the last seeded reset (1 for the first).
   std::int64_t step = 0;     ///< Actions taken in this episode.
   std::vector<Body> bodies;
+  std::vector<Floor> floor;  ///< The layout's floors (rows*cols), or empty: flat at z = 0.
 };
 
 /// A planning model's view of an episode's moment: the agent's cell and the planning state index.
@@ -168,34 +172,40 @@ std::optional<Dynamics> parse_dynamics(std::string_view name);
 /// The name of a dynamics.
 std::string_view dynamics_name(Dynamics dynamics);
 
-/// A rolling debris body of the force dynamics (docs/worlds.md, "Rolling debris"): a disc that
-/// lies at rest at the centre of its cell when each episode begins, that the agent pushes, that
-/// rolls and slows by floor friction, bounces off walls, obstacles and other debris, and that
-/// blocks the space it lies in.
+/// A rolling debris body of the force dynamics (docs/worlds.md, "Rolling debris"): a Bullet ball
+/// that lies at rest at the centre of its cell when each episode begins, that the agent pushes,
+/// that rolls on the floor by its grip, slows by its drag, bounces off walls, obstacles and other
+/// debris, and that blocks the space it lies in.
 struct Debris {
   int row = 0;            ///< Its cell when an episode begins: row from the top.
   int col = 0;            ///< Column from the left.
   double radius = 0.45;   ///< Metres, in (0, 0.5).
   double mass = 2.0;      ///< Kilograms (> 0).
-  double friction = 2.0;  ///< Its floor friction rate, 1/s: friction force = -mass * friction * velocity.
+  double friction = 2.0;  ///< Its drag rate, 1/s: its velocity and its spin decay as e^{-friction t}.
+  double grip = 0.8;      ///< Its Coulomb friction coefficient with the floor (>= 0): it rolls, not slides.
+  double rolling_friction = 0.0;  ///< Its rolling resistance on the floor, metres (>= 0).
+  double restitution = 0.5;       ///< Its rebound, in [0, 1] (times the other body's at a contact).
   bool operator==(const Debris&) const = default;
 };
 
 /// Items that pursue the agent inside their zone, in the force dynamics (docs/worlds.md,
-/// "Pursuing enemies"): while the agent's centre is within `zone` of the item's post (where its
-/// patrol or its cell puts it), the item moves straight towards the agent's centre at `speed`;
-/// otherwise straight back towards its post at the same speed.
+/// "Pursuing enemies"): each is a Bullet ball of the sensor radius; while the agent's centre is
+/// within `zone` of the item's post (where its patrol or its cell puts it), a controller drives
+/// it straight towards the agent's centre at `speed` (the agent's body stops it at its surface:
+/// that contact is the attack); otherwise straight back towards its post at the same speed.
 struct Pursuit {
   ItemKind kind = ItemKind::kEnemy;  ///< The kind of item that pursues.
   double zone = 0.0;                 ///< Metres from its post; 0: no pursuit.
   double speed = 0.0;                ///< m/s (> 0 where zone > 0).
+  double mass = 1.0;                 ///< Kilograms (> 0): how hard it shoves the agent.
   bool operator==(const Pursuit&) const = default;
 };
 
 /// The force dynamics' parameters (docs/worlds.md, "Force dynamics", gives each default's reason).
 struct ForceSettings {
-  double thrust = 16.0;   ///< Thrust of an action, newtons (16 N on 1 kg: 1 cell per action at full speed).
-  double friction = 4.0;  ///< Linear floor friction rate, 1/s: friction force = -mass * friction * velocity.
+  double thrust = 16.0;  ///< Thrust of an action, newtons (16 N on 1 kg: 1 cell per action at full speed).
+  double friction =
+      4.0;  ///< The agent's drag rate, 1/s: drag force = -mass * friction * velocity (Bullet damping).
   double restitution = 0.5;      ///< Rebound off walls and obstacles: normal speed after / before, in [0, 1].
   double direction_noise = 0.1;  ///< Half-width of the uniform thrust-direction error, radians.
   double magnitude_noise = 0.1;  ///< Half-width of the uniform relative thrust-magnitude error, in [0, 1).
@@ -210,6 +220,12 @@ struct ForceSettings {
   std::vector<Debris> debris;
   /// Pursuing items (none by default; WorldOptions::pursuit takes the world's own).
   Pursuit pursuit;
+  /// Bullet steps per tick: the internal step is action_seconds / (ticks_per_action *
+  /// steps_per_tick), 1/32 s by default (docs/worlds.md gives its measured errors).
+  int steps_per_tick = 2;
+  double gravity =
+      9.81;  ///< Downward acceleration, m/s^2: holds bodies on the floor, pulls them down slopes.
+  bool continuous = false;  ///< Continuous collision detection for the agent.
 };
 
 /// Physical parameters of the Bullet backend (docs/worlds.md explains each choice).
@@ -247,11 +263,14 @@ struct Relocation {
 
 /// A physical parameter that drift changes (docs/worlds.md, "Physical drift").
 enum class DriftParameter : std::uint8_t {
-  kFriction,  ///< ForceSettings::friction, 1/s.
-  kThrust,    ///< ForceSettings::thrust, newtons.
-  kMass,      ///< PhysicsSettings::agent_mass, kilograms.
-  kCurrent,   ///< ForceSettings::current_per_depth, m/s per metre.
-  kThruster,  ///< ForceSettings::thruster[thruster]: one thruster weakening (a factor).
+  kFriction,     ///< ForceSettings::friction, 1/s.
+  kThrust,       ///< ForceSettings::thrust, newtons.
+  kMass,         ///< PhysicsSettings::agent_mass, kilograms.
+  kCurrent,      ///< ForceSettings::current_per_depth, m/s per metre.
+  kThruster,     ///< ForceSettings::thruster[thruster]: one thruster weakening (a factor).
+  kRestitution,  ///< ForceSettings::restitution: the agent's material, in [0, 1].
+  kDebrisMass,   ///< Every rolling debris body's mass, kilograms.
+  kDebrisGrip,   ///< Every rolling debris body's grip (Coulomb friction with the floor).
 };
 
 /// A physical parameter drifting on a schedule: every `every_episodes` episodes of a run, before
