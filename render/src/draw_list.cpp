@@ -50,7 +50,14 @@ DrawList extract_draw_list(const Snapshot& snap) {
   DrawList list{.rows = snap.rows,
                 .cols = snap.cols,
                 .ground = colour(world.ground),
-                .grid_lines = colour(world.grid_lines)};
+                .grid_lines = colour(world.grid_lines),
+                .floor = snap.floor};
+  // On a floor that is not flat (docs/worlds.md, "Floors and slopes") everything stands on the
+  // floor under its centre, and walls and solids reach down to the lowest floor.
+  double lowest = 0.0;
+  for (const Floor& f : snap.floor)
+    lowest = std::min(lowest, f.height - 0.5 * (std::abs(f.rise_x) + std::abs(f.rise_y)));
+  auto lift = [&](double x, double y) { return floor_height(snap.floor, snap.rows, snap.cols, {x, y}); };
   const Body* agent = nullptr;
   for (const Body& b : snap.bodies)
     if (b.kind == BodyKind::kAgent) agent = &b;
@@ -60,7 +67,7 @@ DrawList extract_draw_list(const Snapshot& snap) {
       // A carried resource rides on the agent.
       if (look.on_agent && agent)
         for (const Part& p : look.parts) {
-          list.items.push_back(part_item(p, b.kind, agent->x, agent->y, agent->z));
+          list.items.push_back(part_item(p, b.kind, agent->x, agent->y, agent->z + lift(agent->x, agent->y)));
           list.items.back().rides_agent = true;
           list.items.back().moving = true;
         }
@@ -72,7 +79,7 @@ DrawList extract_draw_list(const Snapshot& snap) {
                               .kind = b.kind,
                               .x = b.x,
                               .y = b.y,
-                              .z = kind->zone->z,
+                              .z = kind->zone->z + lift(b.x, b.y),
                               .sx = kind->zone->sx,
                               .sy = kind->zone->sy,
                               .sz = kind->zone->sz,
@@ -80,7 +87,8 @@ DrawList extract_draw_list(const Snapshot& snap) {
                               .top = colour(kind->zone->top.value_or(kind->zone->colour)),
                               .glow = kind->zone->glow,
                               .moving = b.moving});
-      if (kind->has_value) list.labels.push_back({fmt::format("{}", b.value), b.x, b.y, 0.9});
+      if (kind->has_value)
+        list.labels.push_back({fmt::format("{}", b.value), b.x, b.y, 0.9 + lift(b.x, b.y)});
     }
     DrawItem item{.shape = look.shape,
                   .kind = b.kind,
@@ -99,9 +107,28 @@ DrawList extract_draw_list(const Snapshot& snap) {
     } else {
       item.sx = look.sx, item.sy = look.sy, item.sz = look.sz, item.z = look.z;
     }
+    const double base = lift(b.x, b.y);
+    item.z += base;
+    if (!snap.floor.empty() && look.shape == Shape::kBox && item.sz >= 0.5 &&
+        item.z - item.sz / 2 <= base + 1e-9) {
+      // A wall, obstacle or rock standing on the floor reaches down to the lowest floor, so that no
+      // gap shows under it.
+      const double bottom = std::min(lowest, base) - 0.05, top = item.z + item.sz / 2;
+      item.z = (bottom + top) / 2, item.sz = top - bottom;
+    }
     list.items.push_back(item);
+    if (b.kind == BodyKind::kDebris) {
+      // A turning ball carries a dark band around its equator, turning with it, so that a roll
+      // shows (a plain sphere looks the same at any orientation).
+      DrawItem band = item;
+      band.shape = Shape::kCylinder;
+      band.sx = band.sy = item.sx * 1.02, band.sz = item.sz * 0.22;
+      band.turn = b.turn;
+      band.colour = band.top = {item.colour.r * 0.45f, item.colour.g * 0.45f, item.colour.b * 0.45f};
+      list.items.push_back(band);
+    }
     for (const Part& p : look.parts) {
-      list.items.push_back(part_item(p, b.kind, b.x, b.y, 0));
+      list.items.push_back(part_item(p, b.kind, b.x, b.y, base));
       list.items.back().moving = item.moving;
     }
   }

@@ -175,24 +175,76 @@ std::vector<float> cone_mesh(int slices) {
   return v;
 }
 
-// The ground: one quad under the grid (z = 0) and the cell lines just above it.
-std::vector<float> ground_mesh(int rows, int cols) {
-  const float x0 = -0.5f, x1 = cols - 0.5f, y0 = -0.5f, y1 = rows - 0.5f;
-  return {x0, y0, 0, 0, 0, 1, x1, y0, 0, 0, 0, 1, x1, y1, 0, 0, 0, 1,
-          x0, y0, 0, 0, 0, 1, x1, y1, 0, 0, 0, 1, x0, y1, 0, 0, 0, 1};
+// The ground: one quad under the grid (z = 0), or with floors (docs/worlds.md, "Floors and
+// slopes") each cell's plane and the upright faces of the steps between neighbours.
+std::vector<float> ground_mesh(int rows, int cols, const std::vector<Floor>& floor) {
+  if (floor.empty()) {
+    const float x0 = -0.5f, x1 = cols - 0.5f, y0 = -0.5f, y1 = rows - 0.5f;
+    return {x0, y0, 0, 0, 0, 1, x1, y0, 0, 0, 0, 1, x1, y1, 0, 0, 0, 1,
+            x0, y0, 0, 0, 0, 1, x1, y1, 0, 0, 0, 1, x0, y1, 0, 0, 0, 1};
+  }
+  std::vector<float> v;
+  auto vertex = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+    v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+                       static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())});
+  };
+  auto quad = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                  const Eigen::Vector3d& d, const Eigen::Vector3d& n) {
+    for (const Eigen::Vector3d* p : {&a, &b, &c, &a, &c, &d}) vertex(*p, n);
+  };
+  // Cell (r, c)'s floor at offset (dx, dy) from its centre.
+  auto at = [&](int r, int c, double dx, double dy) {
+    const Floor& f = floor[static_cast<std::size_t>(r * cols + c)];
+    const double x = c, y = rows - 1 - r;
+    return Eigen::Vector3d(x + dx, y + dy, f.height + f.rise_x * dx + f.rise_y * dy);
+  };
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const Floor& f = floor[static_cast<std::size_t>(r * cols + c)];
+      quad(at(r, c, -0.5, -0.5), at(r, c, 0.5, -0.5), at(r, c, 0.5, 0.5), at(r, c, -0.5, 0.5),
+           Eigen::Vector3d(-f.rise_x, -f.rise_y, 1).normalized());
+      if (c + 1 < cols)  // the step to the east neighbour, facing west or east
+        quad(at(r, c, 0.5, -0.5), at(r, c + 1, -0.5, -0.5), at(r, c + 1, -0.5, 0.5), at(r, c, 0.5, 0.5),
+             Eigen::Vector3d(at(r, c, 0.5, 0).z() > at(r, c + 1, -0.5, 0).z() ? 1 : -1, 0, 0));
+      if (r > 0)  // the step to the north neighbour
+        quad(at(r, c, -0.5, 0.5), at(r, c, 0.5, 0.5), at(r - 1, c, 0.5, -0.5), at(r - 1, c, -0.5, -0.5),
+             Eigen::Vector3d(0, at(r, c, 0, 0.5).z() > at(r - 1, c, 0, -0.5).z() ? 1 : -1, 0));
+    }
+  return v;
 }
 
 // The cell lines as thin strips (triangles: a clipped line may cover other pixels than the whole
-// line does, triangles do not, so a part of the frame redrawn alone matches the whole frame).
-std::vector<float> grid_lines(int rows, int cols) {
+// line does, triangles do not, so a part of the frame redrawn alone matches the whole frame);
+// with floors, each cell's four edges on its own plane.
+std::vector<float> grid_lines(int rows, int cols, const std::vector<Floor>& floor) {
   std::vector<float> v;
   const float z = 0.005f, half = kLineWidth / 2;
-  auto strip = [&](float x0, float y0, float x1, float y1) {
-    v.insert(v.end(), {x0, y0, z, 0, 0, 1, x1, y0, z, 0, 0, 1, x1, y1, z, 0, 0, 1,
-                       x0, y0, z, 0, 0, 1, x1, y1, z, 0, 0, 1, x0, y1, z, 0, 0, 1});
-  };
-  for (int c = 0; c <= cols; ++c) strip(c - 0.5f - half, -0.5f - half, c - 0.5f + half, rows - 0.5f + half);
-  for (int r = 0; r <= rows; ++r) strip(-0.5f - half, r - 0.5f - half, cols - 0.5f + half, r - 0.5f + half);
+  if (floor.empty()) {
+    auto strip = [&](float x0, float y0, float x1, float y1) {
+      v.insert(v.end(), {x0, y0, z, 0, 0, 1, x1, y0, z, 0, 0, 1, x1, y1, z, 0, 0, 1,
+                         x0, y0, z, 0, 0, 1, x1, y1, z, 0, 0, 1, x0, y1, z, 0, 0, 1});
+    };
+    for (int c = 0; c <= cols; ++c) strip(c - 0.5f - half, -0.5f - half, c - 0.5f + half, rows - 0.5f + half);
+    for (int r = 0; r <= rows; ++r) strip(-0.5f - half, r - 0.5f - half, cols - 0.5f + half, r - 0.5f + half);
+    return v;
+  }
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const Floor& f = floor[static_cast<std::size_t>(r * cols + c)];
+      const double cx = c, cy = rows - 1 - r;
+      auto point = [&](double dx, double dy) {
+        v.insert(v.end(), {static_cast<float>(cx + dx), static_cast<float>(cy + dy),
+                           static_cast<float>(f.height + f.rise_x * dx + f.rise_y * dy) + z, 0, 0, 1});
+      };
+      // Each edge a strip of the line's width inside the cell: x0..x1 by y0..y1 in the cell's offsets.
+      auto strip = [&](double x0, double y0, double x1, double y1) {
+        point(x0, y0), point(x1, y0), point(x1, y1), point(x0, y0), point(x1, y1), point(x0, y1);
+      };
+      strip(-0.5, -0.5, 0.5, -0.5 + half);
+      strip(-0.5, 0.5 - half, 0.5, 0.5);
+      strip(-0.5, -0.5, -0.5 + half, 0.5);
+      strip(0.5 - half, -0.5, 0.5, 0.5);
+    }
   return v;
 }
 
@@ -269,6 +321,9 @@ Eigen::Matrix4f model_of(const DrawItem& item, float scale = 1.0f) {
     model.rotate(Eigen::AngleAxisf(static_cast<float>(item.yaw * kPi / 180), Eigen::Vector3f::UnitZ()));
   if (item.tilt != 0)
     model.rotate(Eigen::AngleAxisf(static_cast<float>(item.tilt * kPi / 180), Eigen::Vector3f::UnitX()));
+  if (item.turn[0] != 1)
+    model.rotate(Eigen::Quaternionf(static_cast<float>(item.turn[0]), static_cast<float>(item.turn[1]),
+                                    static_cast<float>(item.turn[2]), static_cast<float>(item.turn[3])));
   model.scale(
       Eigen::Vector3f(static_cast<float>(item.sx), static_cast<float>(item.sy), static_cast<float>(item.sz)) *
       scale);
@@ -400,7 +455,9 @@ struct Renderer::Impl {
   GLint u_depth_mvp = -1;
   std::array<std::array<Mesh, kLevels>, kShapeCount> shapes;  // by Shape, then level (boxes: all one)
   Mesh ground, lines;
-  GLuint scene_fbo = 0;  // the frame is drawn here, then resolved into OSMesa's buffer
+  int rows = 0, cols = 0;
+  std::vector<Floor> floor;  // the floors the ground and lines were built for
+  GLuint scene_fbo = 0;      // the frame is drawn here, then resolved into OSMesa's buffer
   GLuint shadow_fbo = 0, shadow_texture = 0;
   GLuint still_fbo = 0, still_texture = 0;  // the still casters' depth alone
   Eigen::Matrix4f light_vp = Eigen::Matrix4f::Identity();
@@ -480,8 +537,9 @@ Renderer::Renderer(int width, int height, int rows, int cols, const RenderSettin
     s.shapes[static_cast<int>(Shape::kCylinder)][i] = upload(cylinder_mesh(n));
     s.shapes[static_cast<int>(Shape::kCone)][i] = upload(cone_mesh(n));
   }
-  s.ground = upload(ground_mesh(rows, cols));
-  s.lines = upload(grid_lines(rows, cols));
+  s.rows = rows, s.cols = cols;
+  s.ground = upload(ground_mesh(rows, cols, {}));
+  s.lines = upload(grid_lines(rows, cols, {}));
   s.light_vp = light_matrix(rows, cols);
 
   // The (multisampled) framebuffer of the scene, resolved into OSMesa's buffer after each frame.
@@ -533,6 +591,20 @@ const Image& Renderer::draw(const DrawList& list, const Camera& camera) {
   Impl& s = *impl_;
   OSMesaMakeCurrent(s.context, s.rgba.data(), GL_UNSIGNED_BYTE, s.image.width, s.image.height);
   const int w = s.image.width, h = s.image.height;
+  if (list.floor != s.floor) {
+    // Another floor: the ground and its lines built anew, nothing kept. The kept frames' redrawn
+    // rectangles assume shadows fall on the flat ground, so a renderer that has drawn floors draws
+    // every frame whole (docs/rendering.md).
+    s.floor = list.floor;
+    for (Mesh* m : {&s.ground, &s.lines}) {
+      glDeleteBuffers(1, &m->vbo);
+      glDeleteVertexArrays(1, &m->vao);
+    }
+    s.ground = upload(ground_mesh(s.rows, s.cols, s.floor));
+    s.lines = upload(grid_lines(s.rows, s.cols, s.floor));
+    s.settings.reuse = false;
+    s.shadow_valid = s.still_valid = s.background_valid = false;
+  }
 
   // 1. The shadow map: depth from the light, redrawn only when a caster moved or changed. A
   // texel keeps the nearest depth drawn into it whatever the order, so the still casters' depth,

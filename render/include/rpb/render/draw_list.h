@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -38,6 +39,8 @@ struct DrawItem {
   double x = 0, y = 0, z = 0;
   double sx = 1, sy = 1, sz = 1;
   double yaw = 0, tilt = 0;
+  std::array<double, 4> turn = {1, 0, 0,
+                                0};  ///< A rotation (w, x, y, z) after yaw and tilt: a rolling ball's.
   Colour colour;
   Colour top;
   float glow = 0;
@@ -64,6 +67,7 @@ struct DrawList {
   Colour grid_lines;
   std::vector<DrawItem> items;
   std::vector<SceneLabel> labels;
+  std::vector<Floor> floor;  ///< The snapshot's floors: the ground follows them (none: flat at 0).
 };
 
 /// The colour of a kind of body in a given status.
