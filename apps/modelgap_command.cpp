@@ -17,6 +17,7 @@
 #include "rpb/learning/protocol.h"
 #include "rpb/learning/sql.h"
 #include "rpb/worlds/input.h"
+#include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"
 
 namespace rpb::app {
@@ -32,34 +33,50 @@ struct ModelGapArgs {
   std::string out;  // empty: stdout
 };
 
-// A named setting of the dynamics (docs/worlds.md, "The model gap", says why each).
+// A named setting of the dynamics (docs/worlds.md, "The model gap", says why each). `apply`
+// returns false where the world has no such setting (no sloped map).
 struct Setting {
   const char* name;
-  void (*apply)(WorldOptions&);
+  bool (*apply)(WorldOptions&);
 };
 
 constexpr Setting kSettings[] = {
-    {"grid", [](WorldOptions& o) { o.backend = Backend::kGrid; }},
-    {"servo", [](WorldOptions& o) { o.physics.dynamics = Dynamics::kServo; }},
-    {"force", [](WorldOptions& o) { o.physics.dynamics = Dynamics::kForce; }},
+    {"grid",
+     [](WorldOptions& o) {
+       o.backend = Backend::kGrid;
+       return true;
+     }},
+    {"servo",
+     [](WorldOptions& o) {
+       o.physics.dynamics = Dynamics::kServo;
+       return true;
+     }},
+    {"force",
+     [](WorldOptions& o) {
+       o.physics.dynamics = Dynamics::kForce;
+       return true;
+     }},
     {"force-noiseless",
      [](WorldOptions& o) {
        PhysicsSettings& p = o.physics;
        p.dynamics = Dynamics::kForce;
        p.force.direction_noise = 0;
        p.force.magnitude_noise = 0;
+       return true;
      }},
     {"force-low-friction",
      [](WorldOptions& o) {
        PhysicsSettings& p = o.physics;
        p.dynamics = Dynamics::kForce;
        p.force.friction = 2;
+       return true;
      }},
     {"force-weak-thrust",
      [](WorldOptions& o) {
        PhysicsSettings& p = o.physics;
        p.dynamics = Dynamics::kForce;
        p.force.thrust = 10;
+       return true;
      }},
     {"force-high-noise",
      [](WorldOptions& o) {
@@ -67,6 +84,17 @@ constexpr Setting kSettings[] = {
        p.dynamics = Dynamics::kForce;
        p.force.direction_noise = 0.3;
        p.force.magnitude_noise = 0.3;
+       return true;
+     }},
+    // The world's sloped map: its floors are felt by the force dynamics and ignored by the plan,
+    // which is the flat map's.
+    {"force-slopes",
+     [](WorldOptions& o) {
+       const std::string_view map = world_definition(o.name).sloped_map;
+       if (map.empty()) return false;
+       o.physics.dynamics = Dynamics::kForce;
+       o.layout = parse_map(canonical_map_text(map), fmt::format("maps/{}.map", map));
+       return true;
      }},
 };
 
@@ -119,7 +147,7 @@ int execute(const ModelGapArgs& a) {
     for (const Vector& w : prefs) plans.push_back(plan_policy(layout, w, gamma));
     for (const Setting* setting : settings) {
       WorldOptions options = base;
-      setting->apply(options);
+      if (!setting->apply(options)) continue;
       const auto world = make_world(options);
       for (std::size_t i = 0; i < prefs.size(); ++i)
         csv += row(name, setting->name, "plan", prefs[i],

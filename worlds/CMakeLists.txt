@@ -1,8 +1,13 @@
-# The canonical maps are every maps/NAME.map, compiled in, so that `rpb` needs no files beside it.
+# The canonical maps are every maps/NAME.map, compiled in, so that `rpb` needs no files beside it,
+# and the sloped ones, maps/slopes/NAME.map, as "slopes/NAME".
 file(GLOB RPB_MAP_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/maps/*.map)
+file(GLOB RPB_SLOPED_MAP_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/maps/slopes/*.map)
 set(RPB_MAP_ENTRIES "")
-foreach(path IN LISTS RPB_MAP_FILES)
+foreach(path IN LISTS RPB_MAP_FILES RPB_SLOPED_MAP_FILES)
   get_filename_component(map ${path} NAME_WE)
+  if(path IN_LIST RPB_SLOPED_MAP_FILES)
+    set(map "slopes/${map}")
+  endif()
   file(READ ${path} text)
   string(APPEND RPB_MAP_ENTRIES "    {\"${map}\", R\"rpbmap(${text})rpbmap\"},\n")
 endforeach()

@@ -80,6 +80,19 @@ Point agent(const World& world) {
   return {a.x, a.y};
 }
 
+TEST(Floors, EachPaperWorldsSlopedMapIsItsCanonicalMapOnFloors) {
+  // The registry names each paper world's sloped map (compiled in as "slopes/NAME"): the same grid,
+  // start and objects as the canonical map, with a floor that is not flat.
+  for (const std::string& name : {"sar", "dst", "rg"}) {
+    const std::string_view map = world_definition(name).sloped_map;
+    ASSERT_FALSE(map.empty()) << name;
+    Layout sloped = parse_map(canonical_map_text(map), std::string(map));
+    EXPECT_EQ(sloped.floor.size(), static_cast<std::size_t>(sloped.cell_count())) << name;
+    sloped.floor.clear();
+    EXPECT_EQ(sloped, canonical_layout(name)) << name;
+  }
+}
+
 TEST(Floors, AnIdleAgentSlidesDownASlopeAtGSinThetaCosThetaAcross) {
   // The agent slides without friction: along the plane it accelerates at g sin(theta), so across
   // the grid at g sin(theta) cos(theta). Semi-implicit Euler gives the velocity exactly at each

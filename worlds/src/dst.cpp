@@ -56,6 +56,7 @@ const WorldDefinition& dst_world() {
   static WorldDefinition definition = [] {
     WorldDefinition d = deep_sea("dst", "Deep Sea Treasure: the deeper the treasure, the longer the dive");
     d.paper_programme = true;
+    d.sloped_map = "slopes/dst-seabed";
     return d;
   }();
   return definition;

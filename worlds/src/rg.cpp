@@ -65,6 +65,7 @@ const WorldDefinition& rg_world() {
       // Pursuing enemies (--pursuit on, docs/worlds.md "Pursuing enemies"): within 2.5 m of its
       // post an enemy comes at the agent at half the agent's top speed.
       .pursuit = {.kind = ItemKind::kEnemy, .zone = 2.5, .speed = 2.0},
+      .sloped_map = "slopes/rg-hill",
   });
   return definition;
 }

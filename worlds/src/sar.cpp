@@ -69,6 +69,7 @@ const WorldDefinition& sar_world() {
       .debris = {{.row = 4, .col = 3, .radius = 0.45, .mass = 2.0, .friction = 2.0},
                  {.row = 2, .col = 2, .radius = 0.45, .mass = 2.0, .friction = 2.0},
                  {.row = 6, .col = 7, .radius = 0.45, .mass = 2.0, .friction = 2.0}},
+      .sloped_map = "slopes/sar-ramp",
   });
   return definition;
 }

@@ -59,6 +59,10 @@ struct WorldDefinition {
   std::vector<Debris> debris;
   /// Its pursuing items, let loose by the force dynamics with `--pursuit on` (zone 0: none).
   Pursuit pursuit;
+  /// Its canonical sloped map (maps/slopes/NAME.map, compiled in as "slopes/NAME"), the same
+  /// grid and objects as its canonical map on floors of their own (docs/worlds.md, "Floors and
+  /// slopes"); empty: none.
+  std::string_view sloped_map;
   /// Builds a world on a backend from a checked layout.
   std::function<std::unique_ptr<World>(const WorldOptions&, Layout)> make;
   /// The world's rules as the exact planner sees them, on a layout (planning_model.h).
