@@ -1,236 +1,604 @@
 #!/usr/bin/python3
-"""The paper's claims, judged on one `rpb experiment all` folder.
+"""The paper's claims, judged on one `rpb experiment all` folder, under one multiple-comparison policy.
 
-Usage: /usr/bin/python3 scripts/verdicts.py DIR [--out FILE.md] [--json FILE.json]
+Usage: /usr/bin/python3 scripts/verdicts.py DIR [--controls INIT_DIR] [--out FILE.md] [--json FILE.json]
 
-Reads DIR/results.json, DIR/runs.csv and DIR/figures/stats.csv (run scripts/plot.py DIR first).
-Each claim is judged per world by the rule written beside it (docs/experiments.md, "Figures and
-statistics"): "better" means significantly better in the paired Wilcoxon test on the run-level
-measure (Holm-corrected over its table, as plot.py computes it), "comparable" means no significant
-difference; the per-preference tally (how many of the nine preferences the per-preference test
-finds better, worse or tied) is given as evidence. A claim holds when it holds in every world;
-"partly" names the worlds where it does.
+Reads DIR/results.json and DIR/runs.csv only (the committed records; no per-preference file), and,
+with --controls, the runs.csv of an `rpb experiment init` folder of the same configuration, whose
+sql-keep runs (SQ-L keeping its policy across changes) are the control for bootstrapping.
+
+The policy (docs/RESULTS.md, "How the claims are judged"), used for every test:
+- Every test is on the run-level measures of runs.csv, paired by run (the seeds are checked).
+  A difference is the two-sided Wilcoxon signed-rank test of scripts/plot.py; an equivalence
+  ("comparable", "similar", "no difference") is the two one-sided Wilcoxon signed-rank tests
+  (TOST) of the paired differences against the world's margin MARGINS, fixed before any
+  equivalence test was computed (scripts/verdicts.json); its p is the larger of the two one-sided p.
+- One family per experiment of a folder (phi, robustness, distance, stationary, nonstationary,
+  baselines, and the controls folder's init): every test that this script makes on that
+  experiment, of every world, comparison, metric and scoring (online and greedy), differences and
+  equivalences together, Holm-corrected at ALPHA. The family sizes are printed with the tables.
+- A claim is judged per world and holds when it holds in every world; "partly" names the worlds
+  where it does. "not testable" marks a world where the conditions compared gave identical runs.
+
+Writes Markdown: the claims with their verdicts and evidence, the controls, the families, and
+every test (so each number can be found again); --json writes the same as data.
+Needs Debian's python3-numpy and python3-scipy (through plot.py).
 """
 import csv
 import json
+import math
 import os
 import sys
 from collections import defaultdict
 
+import numpy as np
+from scipy import stats
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot import ALPHA, holm, mean_sd, num, paired_test  # noqa: E402
+from plot import ALPHA, holm, paired_test  # noqa: E402
+
+# What varies by world is data (scripts/verdicts.json, its "about" says what each field is): the
+# equivalence margins in units of the scalarised return, fixed before any equivalence test was
+# computed, and the worlds of the paper's "higher thresholds give a significantly higher loss".
+WORLD_DATA = json.load(open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "verdicts.json")))
+MARGINS = WORLD_DATA["margins"]
+HIGHER_PHI_WORSE = WORLD_DATA["higher_phi_worse"]
+COLUMNS = {("reward", "online"): "mean_gamma_c", ("loss", "online"): "mean_loss",
+           ("reward", "greedy"): "mean_greedy_end", ("loss", "greedy"): "mean_greedy_loss"}
+LARGER_IS_BETTER = {"mean_gamma_c": True, "mean_greedy_end": True, "sum_median": True, "mean_loss": False,
+                    "mean_greedy_loss": False}
+
+
+class InputError(Exception):
+    """A folder that cannot be judged: the message is the one line to print."""
+
+
+def num(x):
+    return float(x) if x not in ("", None) else float("nan")
+
+
+def fmt_p(p):
+    """Two significant digits."""
+    return "nan" if math.isnan(p) else f"{p:.2g}"
+
+
+def tost(a, b, margin):
+    """Equivalence of paired samples within ±margin: the larger p of the one-sided Wilcoxon signed-rank
+    tests of (a − b) + margin > 0 and (a − b) − margin < 0 (zero differences dropped, as in paired_test)."""
+    d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    d = d[~np.isnan(d)]
+    ps = []
+    for shifted, alternative in ((d + margin, "greater"), (d - margin, "less")):
+        nonzero = shifted[shifted != 0]
+        ps.append(1.0 if len(nonzero) == 0 else
+                  float(stats.wilcoxon(nonzero, zero_method="wilcox", alternative=alternative).pvalue))
+    return max(ps)
 
 
 class Folder:
-    def __init__(self, d):
-        self.results = json.load(open(os.path.join(d, "results.json")))
-        self.plan = self.results["plan"]
-        self.worlds = self.plan["worlds"]
+    """One experiment folder's runs: {(experiment, world, condition): [(run, seed, row)]} in run order."""
+
+    def __init__(self, d, need_results=True):
+        self.path = d
+        runs_csv = os.path.join(d, "runs.csv")
+        try:
+            with open(runs_csv, newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.results = json.load(open(os.path.join(d, "results.json"))) if need_results else {}
+        except OSError as e:
+            raise InputError(f"cannot read {e.filename}: {e.strerror}") from e
+        except ValueError as e:
+            raise InputError(f"{d}/results.json is not JSON: {e}") from e
+        need = {"experiment", "world", "condition", "run", "seed"}
+        if not rows or not need <= set(rows[0]):
+            raise InputError(f"{runs_csv} is no runs.csv of rpb experiment (it needs the columns "
+                             f"{', '.join(sorted(need))})")
         self.runs = defaultdict(list)
-        for r in csv.DictReader(open(os.path.join(d, "runs.csv"))):
-            self.runs[(r["experiment"], r["world"], r["condition"])].append(r)
+        for line, r in enumerate(rows, start=2):
+            try:
+                self.runs[(r["experiment"], r["world"], r["condition"])].append((int(r["run"]), r["seed"], r))
+            except ValueError:
+                raise InputError(f"{runs_csv}:{line}: run must be an integer") from None
         for k in self.runs:
-            self.runs[k].sort(key=lambda r: int(r["run"]))
-        self.stats = list(csv.DictReader(open(os.path.join(d, "figures", "stats.csv"))))
-        self.cells = {(c["experiment"], c["world"], c["condition"]): c for c in self.results["cells"]}
+            self.runs[k].sort(key=lambda t: t[0])
+        self.cells = {(c["experiment"], c["world"], c["condition"]): c for c in self.results.get("cells", [])}
+        self.plan = self.results.get("plan", {})
+        self.worlds = self.plan.get("worlds") or list(dict.fromkeys(k[1] for k in self.runs))
+
+    def has(self, experiment, world, condition):
+        return (experiment, world, condition) in self.runs
 
     def values(self, experiment, world, condition, column):
-        return [num(r[column]) for r in self.runs[(experiment, world, condition)]]
+        return [num(r[column]) for _, _, r in self.runs[(experiment, world, condition)]]
+
+    def seeds(self, experiment, world, condition):
+        return [(k, s) for k, s, _ in self.runs[(experiment, world, condition)]]
 
     def conditions(self, experiment, world):
-        return [k[2] for k, c in self.cells.items() if k[0] == experiment and k[1] == world and "skipped" not in c]
-
-    def run_test(self, experiment, world, other, metric):
-        for t in self.stats:
-            if (t["experiment"], t["world"], t["b"], t["metric"], t["scoring"]) == (experiment, world, other, metric, "run"):
-                return t
-        return None
-
-    def tally(self, experiment, world, other, metric):
-        marks = [t["verdict"] for t in self.stats if (t["experiment"], t["world"], t["b"], t["metric"], t["scoring"]) ==
-                 (experiment, world, other, metric, "per preference")]
-        return marks.count("+"), marks.count("-"), marks.count("=")
+        return [k[2] for k in self.runs if k[0] == experiment and k[1] == world]
 
 
-def best_and_tied(f, experiment, world, conds, column, larger):
-    """The best condition by mean, and those not significantly different from it (Holm within)."""
-    means = {c: mean_sd(f.values(experiment, world, c, column))[0] for c in conds}
-    best = (max if larger else min)(conds, key=lambda c: means[c])
-    tests = [(c, paired_test(f.values(experiment, world, best, column), f.values(experiment, world, c, column))[0])
-             for c in conds if c != best]
-    adjusted = holm([p for _, p in tests])
-    tied = [c for (c, _), q in zip(tests, adjusted) if not q < ALPHA]
-    return best, tied, means
+class Family:
+    """The tests of one experiment, Holm-corrected together once every test is in (adjust)."""
+
+    def __init__(self, name, folder, experiment):
+        self.name, self.folder, self.experiment, self.tests, self.cache = name, folder, experiment, [], {}
+
+    def _pair(self, world, a, b, column):
+        f = self.folder
+        for c in (a, b):
+            if not f.has(self.experiment, world, c):
+                return None
+        if f.seeds(self.experiment, world, a) != f.seeds(self.experiment, world, b):
+            raise InputError(f"{self.experiment} {world}: {a} and {b} do not meet the same seeds, "
+                             "so they are not paired")
+        return f.values(self.experiment, world, a, column), f.values(self.experiment, world, b, column)
+
+    def test(self, kind, world, a, b, column):
+        """A difference ("diff") or equivalence ("equiv") test of condition a against b on column, or None
+        where either has no runs. The same test asked twice is made once."""
+        key = (kind, world, a, b, column)
+        if key in self.cache:
+            return self.cache[key]
+        pair = self._pair(world, a, b, column)
+        t = None
+        if pair is not None:
+            xs, ys = pair
+            p, r, diff = paired_test(xs, ys)
+            t = {"family": self.name, "kind": kind, "world": world, "a": a, "b": b, "column": column,
+                 "n": len(xs), "mean_a": float(np.nanmean(xs)), "mean_b": float(np.nanmean(ys)), "diff": diff,
+                 "r": r, "identical": xs == ys}
+            if kind == "diff":
+                t["p"] = p
+            else:
+                if world not in MARGINS:
+                    raise InputError(f"{world} has no equivalence margin in scripts/verdicts.json")
+                t["margin"] = MARGINS[world]
+                t["p"] = tost(xs, ys, MARGINS[world])
+            self.tests.append(t)
+        self.cache[key] = t
+        return t
+
+    def adjust(self):
+        for t, q in zip(self.tests, holm([t["p"] for t in self.tests])):
+            t["p_holm"] = q
 
 
-def phi_claim(f, world, paper_phi):
-    conds = f.conditions("phi", world)
-    best, tied, means = best_and_tied(f, "phi", world, conds, "mean_loss", False)
-    name = f"phi-{paper_phi:.2f}"
-    ok = name == best or name in tied
-    return ok, (f"best {best[4:]} (loss {means[best]:.3g}); paper's {paper_phi} "
-                f"{'is the best' if name == best else ('tied with it' if name in tied else f'loss {means[name]:.3g}, significantly worse')}")
+def significant(t):
+    return t is not None and t["p_holm"] < ALPHA
 
 
-def metric_claims(f, world):
-    conds = f.conditions("robustness", world)
-    best_all, tied_all, means = best_and_tied(f, "robustness", world, conds, "sum_median", True)
-    regret_ok = best_all == "regret" or "regret" in tied_all
-    others = [c for c in conds if c != "regret"]
-    best, tied, _ = best_and_tied(f, "robustness", world, others, "sum_median", True)
-    stability_ok = best == "stability" or "stability" in tied
-    return (regret_ok, f"best {best_all} ({means[best_all]:.4g}); tied: {', '.join(tied_all) or 'none'}"), \
-           (stability_ok, f"best of the four {best}; tied: {', '.join(tied) or 'none'}")
+def sign(t):
+    """+1 where a is significantly better than b (by the column's direction), −1 worse, 0 not separated."""
+    if not significant(t):
+        return 0
+    return 1 if (t["diff"] > 0) == LARGER_IS_BETTER[t["column"]] else -1
 
 
-def distance_claim(f, world):
-    conds = f.conditions("distance", world)
-    by = defaultdict(list)
-    for c in conds:
-        by[c.split("-phi-")[0]].append(c)
-    best_of = {d: min(cs, key=lambda c: mean_sd(f.values("distance", world, c, "mean_loss"))[0]) for d, cs in by.items()}
-    best, tied, means = best_and_tied(f, "distance", world, list(best_of.values()), "sum_median", True)
-    euclid = best_of.get("euclidean")
-    ok = euclid == best or euclid in tied
-    return ok, f"best {best.split('-phi-')[0]} ({means[best]:.4g}); tied: {', '.join(c.split('-phi-')[0] for c in tied) or 'none'}"
+def said(t, names=("RPB", None)):
+    a = names[0] or t["a"]
+    b = names[1] or t["b"]
+    if t["kind"] == "equiv":
+        return (f"{a} {t['mean_a']:.3g} vs {b} {t['mean_b']:.3g}, diff {t['diff']:+.3g}, equivalence within "
+                f"±{t['margin']:g}: Holm p {fmt_p(t['p_holm'])}")
+    return f"{a} {t['mean_a']:.3g} vs {b} {t['mean_b']:.3g} (r {t['r']:+.2f}, Holm p {fmt_p(t['p_holm'])})"
 
 
-def compare(f, experiment, world, other, metric, want):
-    """want: 'better' (RPB significantly better), 'worse' (RPB significantly worse) or 'comparable'."""
-    t = f.run_test(experiment, world, other, metric)
-    if t is None:
-        return None, "no data"
-    verdict = t["verdict"]
-    per_metric = {"mean_gamma_c": "reward", "mean_loss": "loss", "mean_greedy_end": "greedy_reward",
-                  "mean_greedy_loss": "greedy_loss"}[metric]
-    plus, minus, eq = f.tally(experiment, world, other, per_metric)
-    ok = {"better": verdict == "+", "worse": verdict == "-", "comparable": verdict == "="}[want]
-    return ok, (f"RPB {float(t['mean_a']):.3g} vs {other} {float(t['mean_b']):.3g} ({verdict}, p {float(t['p_holm']):.2g}, "
-                f"r {float(t['r']):+.2f}); per preference RPB better/worse/tied {plus}/{minus}/{eq}")
+class Judge:
+    """Claims, each a rule per world evaluated after every family is adjusted."""
+
+    def __init__(self, folder, controls=None):
+        self.f = folder
+        self.families = {}
+        self.claims = []
+        self.controls_folder = controls
+
+    def family(self, experiment, folder=None, name=None):
+        name = name or experiment
+        if name not in self.families:
+            self.families[name] = Family(name, folder or self.f, experiment)
+        return self.families[name]
+
+    def claim(self, text, rule, per_world, scorings=("online",), existential=False):
+        """per_world(world, scoring) -> a function of no arguments giving (ok, evidence) once the families are
+        adjusted, or None (no data). ok: True, False, or None (not testable)."""
+        pending = {s: {w: per_world(w, s) for w in self.f.worlds} for s in scorings}
+        self.claims.append({"claim": text, "rule": rule, "pending": pending, "existential": existential})
+
+    def judge(self):
+        for fam in self.families.values():
+            fam.adjust()
+        out = []
+        for c in self.claims:
+            row = {"claim": c["claim"], "rule": c["rule"], "verdicts": {}, "evidence": {}}
+            for scoring, per in c["pending"].items():
+                results = {w: fn() for w, fn in per.items() if fn is not None}
+                results = {w: r for w, r in results.items() if r is not None}
+                row["evidence"][scoring] = {w: e for w, (_, e) in results.items()}
+                row["verdicts"][scoring] = verdict(results, c["existential"])
+            out.append(row)
+        return out
 
 
-def baselines_claim(f, world, metric):
-    t = next((t for t in f.stats if (t["experiment"], t["world"], t["metric"]) == ("baselines", world, metric)), None)
-    if t is None:
-        return None, "no data"
-    ok = not float(t["p_holm"]) < ALPHA
-    return ok, (f"sql {float(t['mean_a']):.3g} vs sql-keep {float(t['mean_b']):.3g} (p {float(t['p_holm']):.2g}, "
-                f"r {float(t['r']):+.2f})")
-
-
-def claims(f):
-    out = []
-
-    def judge(per_world):
-        results = {w: per_world(w) for w in f.worlds}
-        oks = [w for w, (ok, _) in results.items() if ok]
-        known = [w for w, (ok, _) in results.items() if ok is not None]
-        verdict = "no data" if not known else ("holds" if len(oks) == len(known) else
-                                                ("partly: " + ", ".join(oks) if oks else "does not hold"))
-        return verdict, {w: e for w, (_, e) in results.items()}
-
-    def add(text, rule, per_world, greedy=None):
-        """greedy: the same judgement on the greedy evaluation's measure, where the claim has one."""
-        verdict, evidence = judge(per_world)
-        claim = {"claim": text, "rule": rule, "verdict": verdict, "evidence": evidence}
-        if greedy is not None:
-            claim["greedy_verdict"], claim["greedy_evidence"] = judge(greedy)
-        out.append(claim)
-
-    def versus(exp, other, metric, want):
-        """The online judgement and, beside it, the same on the greedy evaluation."""
-        greedy_metric = {"mean_gamma_c": "mean_greedy_end", "mean_loss": "mean_greedy_loss"}[metric]
-        return (lambda w: compare(f, exp, w, other, metric, want),
-                lambda w: compare(f, exp, w, other, greedy_metric, want))
-
-    if any(k[0] == "phi" for k in f.cells) and all(paper_phi(f, w) is not None for w in f.worlds):
-        add("The best threshold phi is 0.25 on SAR and 0.15 on DST and RG",
-            "the paper's phi has the lowest mean loss, or is not significantly worse than the lowest",
-            lambda w: phi_claim(f, w, paper_phi(f, w)))
-    if any(k[0] == "robustness" for k in f.cells):
-        add("Regret gives the best reward of the robustness metrics", "regret has the highest sum of medians, or is tied with it",
-            lambda w: metric_claims(f, w)[0])
-        add("Stability is the best of the other four metrics", "stability best among stability, iod, cv, entropy, or tied",
-            lambda w: metric_claims(f, w)[1])
-    if any(k[0] == "distance" for k in f.cells):
-        add("The Euclidean distance is the best", "at each distance's best phi, Euclidean has the highest sum of medians, or is tied",
-            lambda w: distance_claim(f, w))
-    for exp in ("stationary", "nonstationary"):
-        if not any(k[0] == exp for k in f.cells):
-            continue
-        if exp == "stationary":
-            add("Stationary: OLS reaches a higher average reward than RPB", "OLS significantly above RPB (online reward)",
-                *versus(exp, "ols", "mean_gamma_c", "worse"))
-            add("Stationary: TLO reaches a higher average reward than RPB", "TLO significantly above RPB (online reward)",
-                *versus(exp, "tlo", "mean_gamma_c", "worse"))
-            add("Stationary: RPB and RFPB are comparable", "no significant difference (online reward)",
-                *versus(exp, "rfpb", "mean_gamma_c", "comparable"))
-            add("Stationary: RPB beats SQ-L on reward", "RPB significantly above SQ-L (online reward)",
-                *versus(exp, "sql", "mean_gamma_c", "better"))
-            add("Stationary: RPB has a lower loss than SQ-L", "RPB's loss significantly below SQ-L's (online)",
-                *versus(exp, "sql", "mean_loss", "better"))
-        else:
-            add("Non-stationary: RPB and RFPB are comparable", "no significant difference (online reward)",
-                *versus(exp, "rfpb", "mean_gamma_c", "comparable"))
-            for other in ("ols", "tlo", "sql"):
-                add(f"Non-stationary: RPB beats {other.upper() if other != 'sql' else 'SQ-L'} on reward",
-                    f"RPB significantly above {other} (online reward)",
-                    *versus(exp, other, "mean_gamma_c", "better"))
-                add(f"Non-stationary: RPB has a lower loss than {other.upper() if other != 'sql' else 'SQ-L'}",
-                    f"RPB's loss significantly below {other}'s (online)",
-                    *versus(exp, other, "mean_loss", "better"))
-    if any(k[0] == "baselines" for k in f.cells):
-        add(f"SQ-L re-initialised ({sql_init(f)}) at each change and SQ-L keeping its policy do not differ (uniform preferences)",
-            "no significant difference in online reward", lambda w: baselines_claim(f, w, "mean_gamma_c"))
-    return out
-
-
-def sql_init(f):
-    """The initial values SQ-L re-initialises to in this folder's baselines experiment."""
-    return next((c["init"] for k, c in f.cells.items() if k[0] == "baselines" and c["algorithm"] == "sql"), "?")
+def verdict(results, existential):
+    if not results:
+        return "no data"
+    yes = [w for w, (ok, _) in results.items() if ok is True]
+    no = [w for w, (ok, _) in results.items() if ok is False]
+    untestable = [w for w, (ok, _) in results.items() if ok is None]
+    if existential:
+        return f"holds ({', '.join(yes)})" if yes else ("not testable" if untestable and not no else "not found")
+    if len(untestable) == len(results):
+        return "not testable"
+    if len(yes) == len(results):
+        return "holds"
+    parts = []
+    if yes:
+        parts.append("holds in " + ", ".join(yes))
+    if untestable:
+        parts.append("not testable in " + ", ".join(untestable))
+    if not parts:
+        return "does not hold"
+    return "partly: " + "; ".join(parts)
 
 
 def paper_phi(f, world):
-    """The paper's threshold for the world: the robustness sweep runs at it under both
-    configurations, and the paper configuration's comparisons use it."""
+    """The paper's threshold for the world: the robustness sweep runs at it, and so do the paper
+    configuration's comparisons."""
     for key in (("robustness", world, "stability"), ("stationary", world, "rpb"), ("nonstationary", world, "rpb")):
         c = f.cells.get(key)
-        if c and "rpb" in c and (key[0] == "robustness" or f.plan["config"] == "paper"):
+        if c and "rpb" in c and (key[0] == "robustness" or f.plan.get("config") == "paper"):
             return c["rpb"]["phi"]
     return None
 
 
+def phi_name(phi):
+    return f"phi-{phi:.2f}"
+
+
+def best_against_rest(fam, world, conds, column):
+    """The condition with the best mean, and its test against every other condition."""
+    f = fam.folder
+    means = {c: float(np.nanmean(f.values(fam.experiment, world, c, column))) for c in conds}
+    best = (max if LARGER_IS_BETTER[column] else min)(conds, key=lambda c: means[c])
+    return best, means, {c: fam.test("diff", world, best, c, column) for c in conds if c != best}
+
+
+def all_identical(f, experiment, world, conds, column):
+    values = [tuple(f.values(experiment, world, c, column)) for c in conds]
+    return len(set(values)) == 1
+
+
+def sweep_claims(j):
+    f = j.f
+    phi = j.family("phi")
+
+    def phi_best(w, _s):
+        paper = paper_phi(f, w)
+        conds = f.conditions("phi", w)
+        if paper is None or phi_name(paper) not in conds:
+            return None
+        best, means, tests = best_against_rest(phi, w, conds, "mean_loss")
+        name = phi_name(paper)
+
+        def result():
+            if name == best:
+                return True, f"{paper:g} is the best (loss {means[best]:.3g})"
+            t = tests[name]
+            ok = not significant(t)
+            return ok, (f"best {best[4:]} (loss {means[best]:.3g}); {paper:g} {means[name]:.3g}, "
+                        f"{'tied with it' if ok else 'significantly worse'} (Holm p {fmt_p(t['p_holm'])})")
+        return result
+
+    j.claim("φ: the paper's threshold (0.25 on SAR, 0.15 on DST and RG) has the lowest loss",
+            "the paper's φ has the lowest mean loss, or is not significantly worse than the lowest", phi_best)
+
+    def phi_higher(w, _s):
+        paper = paper_phi(f, w)
+        if w not in HIGHER_PHI_WORSE or paper is None:
+            return None
+        higher = [c for c in f.conditions("phi", w) if float(c[4:]) > paper + 1e-9]
+        tests = {c: phi.test("diff", w, phi_name(paper), c, "mean_loss") for c in higher}
+        if not tests:
+            return None
+
+        def result():
+            worse = [c[4:] for c, t in tests.items() if sign(t) == 1]
+            rest = [f"{c[4:]} ({t['mean_b']:.3g}, Holm p {fmt_p(t['p_holm'])})"
+                    for c, t in tests.items() if sign(t) != 1]
+            ok = len(worse) == len(tests)
+            return ok, (f"loss at {paper:g}: {tests[higher[0]]['mean_a']:.3g}; significantly higher at "
+                        f"{', '.join(worse) or 'none'}; not higher at {', '.join(rest) or 'none'}")
+        return result
+
+    j.claim("φ on SAR: thresholds above 0.25 give a significantly higher loss",
+            "each φ above 0.25 has a loss significantly above 0.25's", phi_higher)
+
+    def metric(w, _s, regret):
+        conds = f.conditions("robustness", w)
+        if not conds or (not regret and "regret" in conds and len(conds) < 2):
+            return None
+        pool = conds if regret else [c for c in conds if c != "regret"]
+        target = "regret" if regret else "stability"
+        if target not in pool:
+            return None
+        fam = j.family("robustness")
+        best, means, tests = best_against_rest(fam, w, pool, "sum_median")
+        same = all_identical(f, "robustness", w, pool, "sum_median")
+
+        def result():
+            if same:
+                n = len(f.values("robustness", w, best, "sum_median"))
+                return None, f"every metric gives the same sum of medians in all {n} runs"
+            if target == best:
+                return True, f"{target} best ({means[best]:.4g})"
+            t = tests[target]
+            ok = not significant(t)
+            return ok, (f"best {best} ({means[best]:.4g}); {target} {means[target]:.4g}, "
+                        f"{'tied' if ok else 'significantly lower'} (Holm p {fmt_p(t['p_holm'])})")
+        return result
+
+    j.claim("Robustness: regret gives the best reward of the five metrics",
+            "regret has the highest mean sum of medians, or is not significantly below it",
+            lambda w, s: metric(w, s, True))
+    j.claim("Robustness: stability is the best of the other four",
+            "stability highest among stability, iod, cv, entropy, or not significantly below it",
+            lambda w, s: metric(w, s, False))
+
+    def distance(w, _s):
+        conds = f.conditions("distance", w)
+        if not conds:
+            return None
+        by = defaultdict(list)
+        for c in conds:
+            by[c.split("-phi-")[0]].append(c)
+        if "euclidean" not in by:
+            return None
+        best_of = {d: min(cs, key=lambda c: np.nanmean(f.values("distance", w, c, "mean_loss")))
+                   for d, cs in by.items()}
+        fam = j.family("distance")
+        best, means, _ = best_against_rest(fam, w, list(best_of.values()), "sum_median")
+        euclid = best_of["euclidean"]
+        tests = {d: fam.test("diff", w, euclid, c, "sum_median") for d, c in best_of.items() if d != "euclidean"}
+
+        def result():
+            same = [d for d, t in tests.items() if t["identical"]]
+            below = [d for d, t in tests.items() if sign(t) == 1]
+            above = [d for d, t in tests.items() if sign(t) == -1]
+            tied = [d for d, t in tests.items() if sign(t) == 0 and not t["identical"]]
+            text = (f"Euclidean (at φ {euclid.split('-phi-')[1]}) {means[euclid]:.4g}; the same sum of medians in "
+                    f"every run as "
+                    f"{', '.join(same) or 'none'}; significantly above {', '.join(below) or 'none'}; "
+                    f"tied with {', '.join(tied) or 'none'}; below {', '.join(above) or 'none'}")
+            if above:
+                return False, text
+            if same and not below:
+                return None, text
+            return (None if same else True), text
+        return result
+
+    j.claim("Distance: Euclidean is the best of the four",
+            "at each distance's lowest-loss threshold, Euclidean's sum of medians is not significantly below "
+            "another's; not testable against a distance that gave the same runs", distance)
+
+    def never_hands_over(w, s):
+        paper = paper_phi(f, w)
+        if paper is None or "phi-0.50" not in f.conditions("phi", w) or phi_name(paper) == "phi-0.50":
+            return None
+        column = COLUMNS[("loss", s)]
+        t = phi.test("diff", w, phi_name(paper), "phi-0.50", column)
+        return lambda: (sign(t) == 1, said(t, (f"φ {paper:g}", "φ 0.50 (never hands over)")))
+
+    j.claim("Control: RPB at the paper's φ has a lower loss than at φ 0.50, where it never hands over a policy",
+            "the paper's φ significantly below φ 0.50 (loss)", never_hands_over, scorings=("online", "greedy"))
+
+
+def versus(j, experiment, other, metric, want, scoring, world):
+    """RPB against other: want 'better', 'worse' or 'equivalent'."""
+    fam = j.family(experiment)
+    column = COLUMNS[(metric, scoring)]
+    d = fam.test("diff", world, "rpb", other, column)
+    e = fam.test("equiv", world, "rpb", other, column) if want == "equivalent" else None
+    if d is None:
+        return None
+
+    def result():
+        if want == "equivalent":
+            return significant(e), said(e) + f"; difference Holm p {fmt_p(d['p_holm'])}"
+        return sign(d) == (1 if want == "better" else -1), said(d)
+    return result
+
+
+def comparison_claims(j):
+    both = ("online", "greedy")
+    for exp, label in (("stationary", "Stationary"), ("nonstationary", "Non-stationary")):
+        if not any(k[0] == exp for k in j.f.runs):
+            continue
+        v = (lambda other, metric, want, e=exp: lambda w, s: versus(j, e, other, metric, want, s, w))
+        if exp == "stationary":
+            j.claim("Stationary: OLS reaches a higher reward than RPB", "OLS significantly above RPB",
+                    v("ols", "reward", "worse"), both)
+            j.claim("Stationary: TLO reaches a higher reward than RPB", "TLO significantly above RPB",
+                    v("tlo", "reward", "worse"), both)
+            for other in ("ols", "tlo"):
+                j.claim(f"Stationary: RPB's reward comparable to {other.upper()}'s", "equivalent (TOST)",
+                        v(other, "reward", "equivalent"), both)
+            j.claim("Stationary: RPB's reward similar to RFPB's", "equivalent (TOST)",
+                    v("rfpb", "reward", "equivalent"), both)
+            j.claim("Stationary: RPB's reward above SQ-L's", "RPB significantly above SQ-L",
+                    v("sql", "reward", "better"), both)
+            for other in ("ols", "tlo"):
+                j.claim(f"Stationary: RPB's loss comparable to {other.upper()}'s", "equivalent (TOST)",
+                        v(other, "loss", "equivalent"), both)
+            j.claim("Stationary: RPB's loss below SQ-L's", "RPB's loss significantly below SQ-L's",
+                    v("sql", "loss", "better"), both)
+        else:
+            j.claim("Non-stationary: RPB's reward comparable to RFPB's", "equivalent (TOST)",
+                    v("rfpb", "reward", "equivalent"), both)
+            for other in ("ols", "tlo", "sql"):
+                j.claim(f"Non-stationary: RPB's reward above {name(other)}'s", f"RPB significantly above {name(other)}",
+                        v(other, "reward", "better"), both)
+            side_claims(j, exp, both)
+            for other in ("ols", "tlo", "sql"):
+                j.claim(f"Non-stationary: RPB's loss below {name(other)}'s",
+                        f"RPB's loss significantly below {name(other)}'s", v(other, "loss", "better"), both)
+
+
+def name(algorithm):
+    return {"sql": "SQ-L", "sql-keep": "SQ-L-keep"}.get(algorithm, algorithm.upper())
+
+
+def side_claims(j, exp, scorings):
+    fam = j.family(exp)
+
+    def below_sql(w, s):
+        tests = [fam.test("diff", w, a, "sql", COLUMNS[("reward", s)]) for a in ("ols", "tlo")]
+        if None in tests:
+            return None
+        return lambda: (any(sign(t) == -1 for t in tests), "; ".join(said(t, (name(t["a"]), "SQ-L")) for t in tests))
+
+    j.claim("Non-stationary: OLS and TLO are below SQ-L in some situations (reward)",
+            "OLS or TLO significantly below SQ-L in at least one world (run level)", below_sql, scorings,
+            existential=True)
+
+    def loss_like_sql(w, s):
+        column = COLUMNS[("loss", s)]
+        pairs = [(fam.test("equiv", w, a, "sql", column), fam.test("diff", w, a, "sql", column))
+                 for a in ("ols", "tlo")]
+        if any(e is None for e, _ in pairs):
+            return None
+        return lambda: (all(significant(e) for e, _ in pairs),
+                        "; ".join(said(e, (name(e["a"]), "SQ-L")) + f"; difference Holm p {fmt_p(d['p_holm'])}"
+                                  for e, d in pairs))
+
+    j.claim("Non-stationary: OLS's and TLO's loss not different from SQ-L's",
+            "both equivalent to SQ-L (TOST)", loss_like_sql, scorings)
+
+
+def baselines_claim(j):
+    fam = j.family("baselines")
+
+    def rule(w, _s):
+        e = fam.test("equiv", w, "sql", "sql-keep", "mean_gamma_c")
+        d = fam.test("diff", w, "sql", "sql-keep", "mean_gamma_c")
+        if e is None:
+            return None
+        return lambda: (significant(e), said(e, ("SQ-L", "SQ-L-keep")) + f"; difference Holm p {fmt_p(d['p_holm'])}")
+
+    if any(k[0] == "baselines" for k in j.f.runs):
+        j.claim("SQ-L re-initialised at each change and SQ-L keeping its policy do not differ (uniform preferences)",
+                "equivalent (TOST, online reward)", rule)
+
+
+def control_tests(j):
+    """RPB against sql-keep in the controls folder, per world, experiment, metric and scoring."""
+    c = j.controls_folder
+    if c is None:
+        return []
+    init = "random" if j.f.plan.get("config") == "paper" else "optimistic"
+    fam = j.family("init", c, name="init (controls)")
+    rows = []
+    for w in j.f.worlds:
+        for exp in ("stationary", "nonstationary"):
+            for (metric, scoring), column in COLUMNS.items():
+                t = fam.test("diff", w, f"{exp}-rpb-{init}", f"{exp}-sql-keep-{init}", column)
+                if t is not None:
+                    rows.append((w, exp, metric, scoring, t))
+    return rows
+
+
 def main():
     args = sys.argv[1:]
-    if not args:
+    if not args or args[0].startswith("-"):
         print(__doc__)
         sys.exit(2)
-    f = Folder(args[0])
-    results = claims(f)
-    lines = [f"# Claims of the paper judged on {args[0]} (configuration {f.plan['config']}, backend {f.plan['backend']})", "",
-             "The verdict is on the paper's measure, the online average reward (or loss) of the episodes as",
-             "played; the greedy verdict is the same rule on the greedy evaluation after each preference's",
-             "block (its evidence: the second table).", "",
-             "| claim | rule | verdict | greedy verdict | " + " | ".join(f.worlds) + " |",
+
+    def option(flag):
+        if flag not in args:
+            return None
+        i = args.index(flag)
+        if i + 1 >= len(args):
+            sys.exit(f"verdicts.py: {flag} needs a value")
+        return args[i + 1]
+
+    try:
+        f = Folder(args[0])
+        controls = Folder(option("--controls"), need_results=False) if option("--controls") else None
+        j = Judge(f, controls)
+        sweep_claims(j)
+        comparison_claims(j)
+        baselines_claim(j)
+        control_rows = control_tests(j)
+        results = j.judge()
+    except InputError as e:
+        sys.exit(f"verdicts.py: {e}")
+    text = markdown(args[0], f, j, results, control_rows, option("--controls"))
+    out, js = option("--out"), option("--json")
+    try:
+        if out:
+            write_whole(out, text)
+        else:
+            sys.stdout.write(text)
+        if js:
+            tests = [t for fam in j.families.values() for t in fam.tests]
+            write_whole(js, json.dumps({"claims": results, "tests": tests}, indent=2) + "\n")
+    except OSError as e:
+        sys.exit(f"verdicts.py: cannot write {e.filename}: {e.strerror}")
+
+
+def write_whole(path, text):
+    """Write beside path and rename, so an existing file is never left half-written."""
+    tmp = f"{path}.tmp{os.getpid()}"
+    try:
+        with open(tmp, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def markdown(path, f, j, results, control_rows, controls_path):
+    lines = [f"# Claims of the paper judged on {path} (configuration {f.plan.get('config')}, "
+             f"backend {f.plan.get('backend')})", "",
+             "Run-level tests on runs.csv, paired by run; differences by the two-sided Wilcoxon signed-rank test, "
+             "equivalences by TOST (two one-sided Wilcoxon signed-rank tests) within the margin "
+             + ", ".join(f"{w} ±{m:g}" for w, m in MARGINS.items()) + "; Holm over each family below "
+             f"(α = {ALPHA}). Online is the paper's scoring; greedy the evaluation at the end of each block.", "",
+             "| claim | rule | online | greedy | " + " | ".join(f.worlds) + " |",
              "| --- | --- | --- | --- | " + " | ".join("---" for _ in f.worlds) + " |"]
     for c in results:
-        greedy = f"**{c['greedy_verdict']}**" if "greedy_verdict" in c else "—"
-        lines.append(f"| {c['claim']} | {c['rule']} | **{c['verdict']}** | {greedy} | " +
-                     " | ".join(c["evidence"].get(w, "") for w in f.worlds) + " |")
-    lines += ["", "## Greedy evaluation: the evidence", "",
-              "| claim | greedy verdict | " + " | ".join(f.worlds) + " |",
+        greedy = c["verdicts"].get("greedy")
+        lines.append(f"| {c['claim']} | {c['rule']} | **{c['verdicts']['online']}** | "
+                     f"{'**' + greedy + '**' if greedy else '—'} | " +
+                     " | ".join(c["evidence"]["online"].get(w, "") for w in f.worlds) + " |")
+    lines += ["", "## The greedy evaluation's evidence", "", "| claim | greedy | " + " | ".join(f.worlds) + " |",
               "| --- | --- | " + " | ".join("---" for _ in f.worlds) + " |"]
     for c in results:
-        if "greedy_verdict" in c:
-            lines.append(f"| {c['claim']} | **{c['greedy_verdict']}** | " +
-                         " | ".join(c["greedy_evidence"].get(w, "") for w in f.worlds) + " |")
-    text = "\n".join(lines) + "\n"
-    if "--out" in args:
-        open(args[args.index("--out") + 1], "w").write(text)
-    else:
-        sys.stdout.write(text)
-    if "--json" in args:
-        json.dump(results, open(args[args.index("--json") + 1], "w"), indent=2)
+        if "greedy" in c["verdicts"]:
+            lines.append(f"| {c['claim']} | **{c['verdicts']['greedy']}** | " +
+                         " | ".join(c["evidence"]["greedy"].get(w, "") for w in f.worlds) + " |")
+    if control_rows:
+        lines += ["", f"## Controls: RPB against SQ-L keeping its policy ({controls_path})", "",
+                  "| world | experiment | metric | scoring | RPB | sql-keep | RPB − sql-keep | r | p | Holm p "
+                  "| RPB |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for w, exp, metric, scoring, t in control_rows:
+            word = {1: "better", -1: "worse", 0: "not separated"}[sign(t)]
+            lines.append(f"| {w} | {exp} | {metric} | {scoring} | {t['mean_a']:.4g} | {t['mean_b']:.4g} | "
+                         f"{t['diff']:+.4g} | {t['r']:+.2f} | {fmt_p(t['p'])} | {fmt_p(t['p_holm'])} | {word} |")
+    lines += ["", "## Families (Holm's correction runs over each)", "", "| family | tests |", "| --- | --- |"]
+    lines += [f"| {fam.name} | {len(fam.tests)} |" for fam in j.families.values()]
+    lines += ["", "## Every test", "",
+              "| family | world | kind | a | b | column | n | mean a | mean b | a − b | r | p | Holm p |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for fam in j.families.values():
+        for t in fam.tests:
+            kind = t["kind"] if t["kind"] == "diff" else f"equiv ±{t['margin']:g}"
+            lines.append(f"| {fam.name} | {t['world']} | {kind} | {t['a']} | {t['b']} | {t['column']} | {t['n']} | "
+                         f"{t['mean_a']:.4g} | {t['mean_b']:.4g} | {t['diff']:+.4g} | {t['r']:+.2f} | "
+                         f"{fmt_p(t['p'])} | {fmt_p(t['p_holm'])} |")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":

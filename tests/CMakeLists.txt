@@ -87,6 +87,9 @@ add_test(NAME experiment_quick COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/quick_
 set_tests_properties(experiment_quick PROPERTIES TIMEOUT 900)
 # The paired statistics of the physical-drift comparison, against hand-computed p-values.
 add_test(NAME physical_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/physical_stats_test.sh ${PROJECT_SOURCE_DIR})
+# The claims' verdicts (scripts/verdicts.py): differences, equivalences and one Holm family per experiment,
+# against hand-computed p-values on a hand-made folder; unpaired and missing folders refused in one line.
+add_test(NAME verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/verdicts_test.sh ${PROJECT_SOURCE_DIR})
 # The figures of the physical-drift comparison and of the model gap, drawn from hand-made CSVs: PNGs
 # that decode at the size of their panels; bad input refused in one line, writing nothing.
 add_test(NAME result_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# scripts/verdicts.py against hand-computed answers (docs/RESULTS.md, "How the claims are judged").
+# A hand-made folder, world sar (equivalence margin 2), ten seed-paired runs per condition:
+# - nonstationary: RPB's reward is above SQ-L's by k + 1 in run k and its loss below by k + 1;
+#   RFPB's reward is below RPB's by 1.0, 1.1, ..., 1.8 and 2.1. Greedy: SQ-L and RFPB equal RPB.
+#   Exact Wilcoxon signed-rank p: ten differences of one sign, distinct magnitudes, two-sided
+#   2 / 2^10 = 0.001953. TOST of RPB − RFPB within ±2: d + 2 is all positive (one-sided p 1 / 2^10);
+#   d − 2 is −1.0 ... −0.2 and +0.1, whose one positive has the smallest rank, W+ = 1, so the
+#   one-sided p is P(W+ <= 1) = 2 / 2^10: TOST p 0.001953. Greedy RFPB: d = 0, TOST p 1 / 2^10.
+#   Identical samples have p 1. The family holds eight tests (RFPB reward difference and
+#   equivalence, SQ-L reward and loss, each online and greedy); Holm: 8 x 1/1024 = 0.0078 for the
+#   smallest, 7 x 2/1024 = 0.0137 for the four of 2/1024, 1 for the three of 1.
+# - stationary, its own family of four tests (SQ-L reward and loss, online and greedy): RPB's
+#   reward above SQ-L's by k + 1, the rest equal: Holm 4 x 2/1024 = 0.0078.
+# A folder whose conditions do not meet the same seeds, or that lacks runs.csv, is refused in one
+# line and --out is not written.
+# Usage: verdicts_test.sh SOURCE_DIR
+set -euo pipefail
+src=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+mkdir "$dir/f"
+echo '{"plan": {"worlds": ["sar"], "config": "paper", "backend": "grid"}, "cells": []}' >"$dir/f/results.json"
+awk 'BEGIN {
+  print "experiment,world,condition,run,seed,mean_loss,mean_gamma_c,mean_greedy_end,mean_greedy_loss"
+  for (k = 0; k < 10; k++) {
+    s = 100 + k
+    printf "nonstationary,sar,rpb,%d,%d,0,0,0,0\n", k, s
+    printf "nonstationary,sar,sql,%d,%d,%d,%d,0,0\n", k, s, k + 1, -(k + 1)
+    printf "nonstationary,sar,rfpb,%d,%d,0,%.1f,0,0\n", k, s, (k < 9 ? -(1 + k / 10) : -2.1)
+    printf "stationary,sar,rpb,%d,%d,0,0,0,0\n", k, s
+    printf "stationary,sar,sql,%d,%d,0,%d,0,0\n", k, s, -(k + 1)
+  }
+}' >"$dir/f/runs.csv"
+py=/usr/bin/python3
+"$py" "$src/scripts/verdicts.py" "$dir/f" --out "$dir/v.md"
+out=$(cat "$dir/v.md")
+row() { grep -F "| $1 |" <<<"$out" | head -1; }
+has() { grep -qF -- "$2" <<<"$1" || fail "expected '$2' in: $1"; }
+r=$(row "Non-stationary: RPB's reward comparable to RFPB's")
+has "$r" "| **holds** | **holds** |"
+has "$r" "RPB 0 vs rfpb -1.47, diff +1.47, equivalence within ±2: Holm p 0.014; difference Holm p 0.014"
+r=$(row "Non-stationary: RPB's reward above SQ-L's")
+has "$r" "| **holds** | **does not hold** |"
+has "$r" "RPB 0 vs sql -5.5 (r +1.00, Holm p 0.014)"
+r=$(row "Non-stationary: RPB's loss below SQ-L's")
+has "$r" "| **holds** | **does not hold** |"
+has "$r" "RPB 0 vs sql 5.5 (r -1.00, Holm p 0.014)"
+has "$(row "Non-stationary: RPB's reward above OLS's")" "| **no data** | **no data** |"
+r=$(grep -F "| Non-stationary: RPB's reward comparable to RFPB's | **holds** |" <<<"$out" | tail -1)
+has "$r" "equivalence within ±2: Holm p 0.0078; difference Holm p 1"
+r=$(row "Stationary: RPB's reward above SQ-L's")
+has "$r" "| **holds** | **does not hold** |"
+has "$r" "RPB 0 vs sql -5.5 (r +1.00, Holm p 0.0078)"
+has "$out" "| nonstationary | 8 |"
+has "$out" "| stationary | 4 |"
+test_row="| nonstationary | sar | equiv ±2 | rpb | rfpb | mean_gamma_c | 10 | 0 | -1.47 | +1.47 | +1.00 "
+test_row+="| 0.002 | 0.014 |"
+has "$out" "$test_row"
+# Refusals: one line, non-zero, nothing written.
+sed 's/^stationary,sar,sql,3,103,/stationary,sar,sql,3,999,/' "$dir/f/runs.csv" >"$dir/unpaired.csv"
+cp -r "$dir/f" "$dir/g" && mv "$dir/unpaired.csv" "$dir/g/runs.csv"
+for bad in "$dir/g" "$dir/nothing"; do
+  if "$py" "$src/scripts/verdicts.py" "$bad" --out "$dir/bad.md" >/dev/null 2>"$dir/err"; then
+    fail "$bad was accepted"
+  fi
+  [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "expected one line: $(cat "$dir/err")"
+  [ ! -e "$dir/bad.md" ] || fail "--out written for $bad"
+done
+grep -q "cannot read" "$dir/err" || fail "the missing folder's message: $(cat "$dir/err")"
+"$py" "$src/scripts/verdicts.py" "$dir/g" >/dev/null 2>"$dir/err" || true
+grep -q "stationary sar: rpb and sql do not meet the same seeds" "$dir/err" || fail "the unpaired folder's message"
+echo ok
