@@ -5,9 +5,10 @@ Reads the runs.csv of `rpb experiment physical` (one row per world, algorithm an
 mean loss over its preference changes). Within a world every algorithm meets the same run seeds,
 so run k of RPB and run k of another algorithm form a pair (the seeds are checked). Per world it
 tests RPB's mean loss against each other algorithm's with the two-sided Wilcoxon signed-rank test
-of scripts/plot.py (exact for these sample sizes), and corrects the world's p-values with Holm's
-method over its comparisons, as the paper experiments' verdicts do (docs/experiments.md). It
-prints a Markdown table and a verdict line per world.
+of scripts/plot.py (exact for these sample sizes), and corrects the p-values with Holm's method over
+the whole file's comparisons, every world and algorithm together: the experiment is one family, as
+every experiment is on docs/RESULTS.md ("How the claims are judged"). It prints a Markdown table
+and a verdict line per world.
 
 With --figures DIR it also writes DIR/physical_COLUMN.png from the same tests: a column of two
 panels per world, each panel 5.5 × 4 inches at 100 dpi (550 × 400 pixels, so the image is
@@ -69,7 +70,7 @@ def read_runs(path, column):
 def compare(runs, worlds):
     """Per world, RPB's values in run order and, for each other algorithm, its paired values and the
     test: [(world, rpb_values, [(algorithm, values, p, r, mean diff, Holm p)])]. Holm's correction is
-    over the world's comparisons."""
+    over every world's comparisons together (one family)."""
     out = []
     for w in worlds:
         if (w, "rpb") not in runs:
@@ -83,9 +84,9 @@ def compare(runs, worlds):
             if sorted(mine) != order or any(mine[k][0] != base[k][0] for k in base):
                 raise InputError(f"{w}: {alg}'s runs do not meet RPB's seeds, so they are not paired")
             tests.append((alg, [mine[k][1] for k in order], *paired_test(xs, [mine[k][1] for k in order])))
-        adjusted = holm([t[2] for t in tests])
-        out.append((w, xs, [(*t, ph) for t, ph in zip(tests, adjusted)]))
-    return out
+        out.append((w, xs, tests))
+    adjusted = iter(holm([t[2] for _, _, tests in out for t in tests]))
+    return [(w, xs, [(*t, next(adjusted)) for t in tests]) for w, xs, tests in out]
 
 
 def print_table(results, column, alpha):
@@ -104,7 +105,7 @@ def print_table(results, column, alpha):
                 (better if lower else worse).append(alg)
         verdicts.append(f"- {w} ({len(xs)} paired runs): RPB significantly lower than "
                         f"{', '.join(better) or 'none'}; significantly higher than {', '.join(worse) or 'none'} "
-                        f"(Holm-corrected p < {alpha}); the others are not separated.")
+                        f"(Holm-corrected p < {alpha} over all worlds' tests); the others are not separated.")
     print()
     print("\n".join(verdicts))
 
