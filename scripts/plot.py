@@ -35,9 +35,10 @@ import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
 ALPHA = 0.05
-ALGOS = ["rpb", "rfpb", "ols", "tlo", "sql", "sql-keep"]
+# The comparisons' algorithms and their controls (rpb-never: RPB with phi above every change).
+ALGOS = ["rpb", "rfpb", "ols", "tlo", "sql", "sql-keep", "rpb-never"]
 COLOURS = {"rpb": "#1f77b4", "rfpb": "#2ca02c", "ols": "#ff7f0e", "tlo": "#9467bd", "sql": "#7f7f7f",
-           "sql-keep": "#8c564b"}
+           "sql-keep": "#8c564b", "rpb-never": "#17becf"}
 # (column in prefs.csv, label, larger is better, per change rather than per preference)
 METRICS = {
     "reward": ("gamma_c", "average reward, last 50 episodes (online)", True, False),

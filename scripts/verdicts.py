@@ -491,13 +491,22 @@ def baselines_claim(j):
 
 
 def control_tests(j):
-    """RPB against sql-keep in the controls folder, per world, experiment, metric and scoring."""
+    """RPB against the controls of bootstrapping, per world, experiment, metric and scoring: the
+    comparisons' own sql-keep and rpb-never (RPB with phi above every change) where the folder has
+    them (in the comparison's family), and sql-keep in the controls folder (its own family)."""
+    rows = []
+    for w in j.f.worlds:
+        for exp in ("stationary", "nonstationary"):
+            for control in ("sql-keep", "rpb-never"):
+                for (metric, scoring), column in COLUMNS.items():
+                    t = j.family(exp).test("diff", w, "rpb", control, column)
+                    if t is not None:
+                        rows.append((w, exp, metric, scoring, t))
     c = j.controls_folder
     if c is None:
-        return []
+        return rows
     init = "random" if j.f.plan.get("config") == "paper" else "optimistic"
     fam = j.family("init", c, name="init (controls)")
-    rows = []
     for w in j.f.worlds:
         for exp in ("stationary", "nonstationary"):
             for (metric, scoring), column in COLUMNS.items():
@@ -579,14 +588,17 @@ def markdown(path, f, j, results, control_rows, controls_path):
             lines.append(f"| {c['claim']} | **{c['verdicts']['greedy']}** | " +
                          " | ".join(c["evidence"]["greedy"].get(w, "") for w in f.worlds) + " |")
     if control_rows:
-        lines += ["", f"## Controls: RPB against SQ-L keeping its policy ({controls_path})", "",
-                  "| world | experiment | metric | scoring | RPB | sql-keep | RPB − sql-keep | r | p | Holm p "
-                  "| RPB |",
-                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+        lines += ["", "## Controls: RPB against keeping the policy (sql-keep) and never handing one over "
+                  f"(rpb-never){f'; sql-keep of {controls_path}' if controls_path else ''}", "",
+                  "| family | world | experiment | metric | scoring | RPB | control | value | RPB − it | r | p "
+                  "| Holm p | RPB |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for w, exp, metric, scoring, t in control_rows:
             word = {1: "better", -1: "worse", 0: "not separated"}[sign(t)]
-            lines.append(f"| {w} | {exp} | {metric} | {scoring} | {t['mean_a']:.4g} | {t['mean_b']:.4g} | "
-                         f"{t['diff']:+.4g} | {t['r']:+.2f} | {fmt_p(t['p'])} | {fmt_p(t['p_holm'])} | {word} |")
+            control = t["b"].replace(f"{exp}-", "").rsplit("-", 1)[0] if t["family"].startswith("init") else t["b"]
+            lines.append(f"| {t['family']} | {w} | {exp} | {metric} | {scoring} | {t['mean_a']:.4g} | {control} | "
+                         f"{t['mean_b']:.4g} | {t['diff']:+.4g} | {t['r']:+.2f} | {fmt_p(t['p'])} | "
+                         f"{fmt_p(t['p_holm'])} | {word} |")
     lines += ["", "## Families (Holm's correction runs over each)", "", "| family | tests |", "| --- | --- |"]
     lines += [f"| {fam.name} | {len(fam.tests)} |" for fam in j.families.values()]
     lines += ["", "## Every test", "",

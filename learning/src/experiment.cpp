@@ -7,6 +7,7 @@
 
 #include "json_fields.h"
 #include "plan_fields.h"
+#include "rpb/learning/distance.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/worlds/checksum.h"
 #include "rpb/worlds/registry.h"
@@ -154,9 +155,18 @@ std::vector<Cell> experiment_cells(const ExperimentPlan& plan, const std::string
   const Scale scale = *scale_named(plan.scale);
   const RunConfig base = base_config(plan, scale, world);
   std::vector<Cell> cells;
-  auto add = [&](std::string condition, RunConfig c, int runs, int random_schedule = 0) {
+  // A sweep's condition or a comparison's control under which RPB never hands over a policy is a
+  // data point, run and labelled; an RPB or RFPB standing as a comparison's own is skipped.
+  auto add = [&](std::string condition, RunConfig c, int runs, int random_schedule = 0,
+                 bool control = false) {
     Cell cell{experiment, world, std::move(condition), std::move(c), runs, random_schedule};
-    cell.skipped = degenerate(cell);
+    std::string why = degenerate(cell);
+    if (is_sweep(experiment) || control) {
+      cell.config.control = !why.empty();
+      cell.never_hands_over = std::move(why);
+    } else {
+      cell.skipped = std::move(why);
+    }
     cells.push_back(std::move(cell));
   };
   auto comparison = [&](RunConfig c, Algorithm a, bool moving) {
@@ -196,6 +206,16 @@ std::vector<Cell> experiment_cells(const ExperimentPlan& plan, const std::string
       if (a == Algorithm::kRpb) c.rpb = choice.rpb;
       add(std::string(algorithm_name(a)), c, scale.comparison_runs);
     }
+    // The controls of bootstrapping (docs/RESULTS.md): SQ-L keeping its policy across changes, and
+    // the comparison's RPB with phi the largest distance two preferences can have, above every
+    // change of the schedule, so that it never hands over a policy.
+    const bool moving = experiment == "nonstationary";
+    add(std::string(algorithm_name(Algorithm::kSqlKeep)), comparison(base, Algorithm::kSqlKeep, moving),
+        scale.comparison_runs);
+    RunConfig never = comparison(base, Algorithm::kRpb, moving);
+    never.rpb = choice.rpb;
+    never.rpb.phi = max_distance(never.rpb.distance, static_cast<int>(never.preferences.front().size()));
+    add("rpb-never", never, scale.comparison_runs, 0, true);
   } else if (experiment == "baselines") {
     // The paper's side claim: under uniformly sampled preferences, SQ-L re-initialised randomly at
     // each change and SQ-L that keeps the last policy do not differ significantly.
@@ -359,7 +379,7 @@ RpbChoice comparison_rpb(const ExperimentPlan& plan, const std::string& world, c
   std::optional<double> best_metric;
   for (const Cell& c : sweep_cells) {
     if (c.experiment != "robustness") continue;
-    if (c.config.rpb.robustness == Robustness::kRegret || !c.skipped.empty())
+    if (c.config.rpb.robustness == Robustness::kRegret || !c.skipped.empty() || !c.never_hands_over.empty())
       continue;  // regret needs the optimum
     const auto score = sweeps(c, "sum_median");
     if (!score) return fallback;
@@ -368,7 +388,7 @@ RpbChoice comparison_rpb(const ExperimentPlan& plan, const std::string& world, c
   }
   std::optional<double> best_loss;
   for (const Cell& c : sweep_cells) {
-    if (c.experiment != "distance" || !c.skipped.empty()) continue;
+    if (c.experiment != "distance" || !c.skipped.empty() || !c.never_hands_over.empty()) continue;
     const auto loss = sweeps(c, "mean_loss");
     if (!loss) return fallback;
     if (!best_loss || *loss < *best_loss) {

@@ -304,6 +304,7 @@ Aggregates aggregate(const ExperimentPlan& plan, const std::vector<Cell>& cells,
       continue;
     }
     if (!cell.same_as.empty()) out["same_as"] = cell.same_as;
+    if (!cell.never_hands_over.empty()) out["never_hands_over"] = cell.never_hands_over;
     std::vector<double> loss, sum_median, gamma_c, greedy_end, greedy_loss, boots;
     for (const UnitRecord& u : runs) {
       loss.push_back(u.mean_loss());

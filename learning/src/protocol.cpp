@@ -45,7 +45,8 @@ std::string run_config_problem(const RunConfig& c, const WorldSpec& spec) {
   if (std::string p = sql_config_problem(c.sql); !p.empty()) return p;
   if (c.algorithm == Algorithm::kRpb)
     if (std::string p = rpb_config_problem(c.rpb, objectives); !p.empty()) return p;
-  if (c.preferences.size() > 1 && bootstrapping_changes(c.algorithm, learner_config(c), c.preferences) == 0) {
+  if (c.preferences.size() > 1 && !c.control &&
+      bootstrapping_changes(c.algorithm, learner_config(c), c.preferences) == 0) {
     if (c.algorithm == Algorithm::kRpb) {
       double largest = 0;
       for (std::size_t k = 1; k < c.preferences.size(); ++k)

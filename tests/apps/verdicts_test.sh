@@ -10,8 +10,10 @@
 #   Identical samples have p 1. The family holds eight tests (RFPB reward difference and
 #   equivalence, SQ-L reward and loss, each online and greedy); Holm: 8 x 1/1024 = 0.0078 for the
 #   smallest, 7 x 2/1024 = 0.0137 for the four of 2/1024, 1 for the three of 1.
-# - stationary, its own family of four tests (SQ-L reward and loss, online and greedy): RPB's
-#   reward above SQ-L's by k + 1, the rest equal: Holm 4 x 2/1024 = 0.0078.
+# - stationary, its own family of eight tests (SQ-L and the control sql-keep, reward and loss,
+#   online and greedy): RPB's reward above SQ-L's and sql-keep's by k + 1, the rest equal: Holm
+#   8 x 2/1024 = 0.0156 for both (7 x 2/1024 for the second, raised to the first's).
+#   The control is reported in the controls table as "better".
 # A folder whose conditions do not meet the same seeds, or that lacks runs.csv, is refused in one
 # line and --out is not written.
 # Usage: verdicts_test.sh SOURCE_DIR
@@ -31,6 +33,7 @@ awk 'BEGIN {
     printf "nonstationary,sar,rfpb,%d,%d,0,%.1f,0,0\n", k, s, (k < 9 ? -(1 + k / 10) : -2.1)
     printf "stationary,sar,rpb,%d,%d,0,0,0,0\n", k, s
     printf "stationary,sar,sql,%d,%d,0,%d,0,0\n", k, s, -(k + 1)
+    printf "stationary,sar,sql-keep,%d,%d,0,%d,0,0\n", k, s, -(k + 1)
   }
 }' >"$dir/f/runs.csv"
 py=/usr/bin/python3
@@ -52,9 +55,12 @@ r=$(grep -F "| Non-stationary: RPB's reward comparable to RFPB's | **holds** |" 
 has "$r" "equivalence within ±2: Holm p 0.0078; difference Holm p 1"
 r=$(row "Stationary: RPB's reward above SQ-L's")
 has "$r" "| **holds** | **does not hold** |"
-has "$r" "RPB 0 vs sql -5.5 (r +1.00, Holm p 0.0078)"
+has "$r" "RPB 0 vs sql -5.5 (r +1.00, Holm p 0.016)"
 has "$out" "| nonstationary | 8 |"
-has "$out" "| stationary | 4 |"
+has "$out" "| stationary | 8 |"
+control_row="| stationary | sar | stationary | reward | online | 0 | sql-keep | -5.5 | +5.5 | +1.00 | 0.002 "
+has "$out" "$control_row| 0.016 | better |"
+has "$out" "| stationary | sar | stationary | loss | online | 0 | sql-keep | 0 | +0 | +0.00 | 1 | 1 | not separated |"
 test_row="| nonstationary | sar | equiv ±2 | rpb | rfpb | mean_gamma_c | 10 | 0 | -1.47 | +1.47 | +1.00 "
 test_row+="| 0.002 | 0.014 |"
 has "$out" "$test_row"

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "rpb/learning/experiment_records.h"
@@ -35,9 +36,9 @@ TEST(ExperimentDesign, ThePaperScaleHasThePapersConditionsAndRuns) {
   for (const Cell& c : cells) ++conditions[c.experiment], runs[c.experiment] = c.runs;
   EXPECT_EQ(conditions["phi"], 10);
   EXPECT_EQ(conditions["robustness"], 5);
-  EXPECT_EQ(conditions["distance"], 40);  // four distances, ten thresholds each
-  EXPECT_EQ(conditions["stationary"], 5);
-  EXPECT_EQ(conditions["nonstationary"], 5);
+  EXPECT_EQ(conditions["distance"], 40);   // four distances, ten thresholds each
+  EXPECT_EQ(conditions["stationary"], 7);  // five algorithms and two controls (sql-keep, rpb-never)
+  EXPECT_EQ(conditions["nonstationary"], 7);
   EXPECT_EQ(conditions["baselines"], 2);
   EXPECT_EQ(runs["phi"], 15);
   EXPECT_EQ(runs["stationary"], 30);
@@ -91,12 +92,48 @@ TEST(ExperimentDesign, EachDistanceIsSweptOnItsOwnScale) {
   EXPECT_EQ(find(cells, "distance", "euclidean-phi-0.5").config.rpb.phi, 0.5);
   EXPECT_NEAR(find(cells, "distance", "manhattan-phi-0.7071").config.rpb.phi, 0.5 * std::sqrt(2.0), 1e-12);
   // At Euclidean 0.5 only P6->P7 crosses phi, the schedule's first significant change, at which
-  // RPB hands back the policy it has just stored: never a bootstrap, so the condition is skipped
-  // (so is Manhattan's 0.7071, the same decisions). Every threshold below keeps a bootstrap.
-  EXPECT_NE(find(cells, "distance", "euclidean-phi-0.5").skipped.find("hands over another policy"),
-            std::string::npos);
-  for (const char* kept : {"euclidean-phi-0.05", "euclidean-phi-0.25", "euclidean-phi-0.45"})
+  // RPB hands back the policy it has just stored: never a bootstrap, so the condition runs as a
+  // labelled data point (so does Manhattan's 0.7071, the same decisions). Every threshold below
+  // keeps a bootstrap and no label.
+  const Cell& never = find(cells, "distance", "euclidean-phi-0.5");
+  EXPECT_NE(never.never_hands_over.find("hands over another policy"), std::string::npos);
+  EXPECT_TRUE(never.skipped.empty());
+  EXPECT_TRUE(never.config.control);
+  for (const char* kept : {"euclidean-phi-0.05", "euclidean-phi-0.25", "euclidean-phi-0.45"}) {
     EXPECT_TRUE(find(cells, "distance", kept).skipped.empty()) << kept;
+    EXPECT_TRUE(find(cells, "distance", kept).never_hands_over.empty()) << kept;
+    EXPECT_FALSE(find(cells, "distance", kept).config.control) << kept;
+  }
+}
+
+TEST(ExperimentDesign, TheComparisonsCarryTheControlsOfBootstrapping) {
+  const ExperimentPlan plan = plan_of({"phi", "stationary", "nonstationary"}, "dst", Preset::kPaper, "quick");
+  const auto cells = make_cells(plan, {});
+  // The phi sweep keeps 0.50, where RPB never hands over a policy, as a labelled data point.
+  EXPECT_TRUE(find(cells, "phi", "phi-0.50").skipped.empty());
+  EXPECT_FALSE(find(cells, "phi", "phi-0.50").never_hands_over.empty());
+  for (const char* e : {"stationary", "nonstationary"}) {
+    const Cell& keep = find(cells, e, "sql-keep");
+    EXPECT_EQ(keep.config.algorithm, Algorithm::kSqlKeep) << e;
+    EXPECT_EQ(keep.config.world.random_layout, find(cells, e, "rpb").config.world.random_layout) << e;
+    EXPECT_EQ(keep.config.world.relocation.every_episodes,
+              find(cells, e, "rpb").config.world.relocation.every_episodes)
+        << e;
+    EXPECT_TRUE(keep.skipped.empty() && keep.never_hands_over.empty()) << e;
+    const Cell& never = find(cells, e, "rpb-never");
+    EXPECT_EQ(never.config.algorithm, Algorithm::kRpb) << e;
+    EXPECT_EQ(never.config.rpb.phi, std::sqrt(2.0)) << e;  // the largest Euclidean distance of two weights
+    EXPECT_TRUE(never.skipped.empty() && never.config.control) << e;
+    EXPECT_FALSE(never.never_hands_over.empty()) << e;
+    EXPECT_TRUE(find(cells, e, "rpb").never_hands_over.empty()) << e;  // the comparison's RPB bootstraps
+    EXPECT_EQ(unit_seed(plan, never, 1), unit_seed(plan, find(cells, e, "rpb"), 1)) << e;  // paired
+  }
+  // The control runs (it is not refused as an RPB that never bootstraps) and hands over nothing.
+  const Cell& never = find(cells, "nonstationary", "rpb-never");
+  const std::uint64_t seed = unit_seed(plan, never, 0);
+  const RunResult r = run_once(unit_config(never, seed), seed);
+  ASSERT_EQ(r.bootstrapped.size(), 8u);
+  for (int b : r.bootstrapped) EXPECT_EQ(b, 0);
 }
 
 TEST(ExperimentDesign, ConditionsMarkedAsTwinsGiveExactlyTheirTwinsRuns) {

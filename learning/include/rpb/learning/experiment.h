@@ -5,8 +5,11 @@
 // It expands into cells (an experiment's condition in a world, R runs each); a unit is one run of
 // one cell. Run r of every condition of an experiment in a world has the same seed (unit_seed),
 // and the three sweeps (phi, robustness, distance) share theirs, so conditions are paired: they
-// meet the same layouts and starts. Conditions under which RPB or RFPB would never bootstrap are
-// kept in the design but skipped, with the reason; a condition that gives exactly the runs of an
+// meet the same layouts and starts. A sweep's condition under which RPB would never hand over a
+// policy is run and labelled (Cell::never_hands_over), a data point; so are the comparisons'
+// controls, SQ-L keeping its policy and RPB with phi above every change. An RPB or RFPB that
+// would stand as a comparison's own and never bootstrap is kept in the design but skipped, with
+// the reason; a condition that gives exactly the runs of an
 // earlier one of the plan (the same RPB decisions on the same seeds) is not run again
 // (Cell::same_as).
 // Under Preset::kPaper the comparisons use the paper's RPB settings; under kTuned they use the
@@ -106,6 +109,9 @@ struct Cell {
   int runs = 0;
   int random_schedule = 0;  ///< > 0: each run draws this many preferences uniformly from its seed.
   std::string skipped;      ///< Why the condition is not run (it would never bootstrap), or empty.
+  /// Why this RPB condition never hands over a policy on its schedule, where it runs as a labelled
+  /// data point (a sweep's condition or a comparison's control), or empty.
+  std::string never_hands_over;
   /// The earlier cell of the plan, in the same world and seed family, whose runs this one's equal
   /// exactly (RPB settings that make the same decisions on the schedule), as "EXPERIMENT/CONDITION",
   /// or empty. Such a cell is not run; its records are its twin's.

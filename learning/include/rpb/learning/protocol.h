@@ -54,6 +54,9 @@ struct RunConfig {
   bool quality = true;        ///< Measure coverage-set quality against the exact CCS.
   int quality_episodes = 10;  ///< Evaluation episodes per stored policy.
   std::optional<Vector> hypervolume_reference;  ///< Default: the world's return_min.
+  /// Accept an RPB or RFPB under which no change of the schedule hands over a policy: a control,
+  /// a labelled data point of an experiment (docs/experiments.md), never the RPB of a comparison.
+  bool control = false;
 };
 
 /// The quality of a run's coverage set against the exact CCS of the run's final layout.
@@ -75,7 +78,8 @@ int effective_window(const RunConfig& config);
 LearnerConfig learner_config(const RunConfig& config);
 
 /// Why a run config is invalid for a world, or empty. An RPB or RFPB configuration under which no
-/// change of the schedule bootstraps is invalid: it would be SQ-L under another name.
+/// change of the schedule bootstraps is invalid, unless it is a `control`: it would be SQ-L under
+/// another name.
 std::string run_config_problem(const RunConfig& config, const WorldSpec& spec);
 
 /// One learning episode of a run.
