@@ -14,6 +14,11 @@
 #   online and greedy): RPB's reward above SQ-L's and sql-keep's by k + 1, the rest equal: Holm
 #   8 x 2/1024 = 0.0156 for both (7 x 2/1024 for the second, raised to the first's).
 #   The control is reported in the controls table as "better".
+# - phi, its own family: the paper's phi for sar is 0.25 (results.json); losses 0 at 0.20, k + 1 at
+#   0.25 and 2 (k + 1) at 0.30, so 0.20 is best and every pair differs in one direction: three
+#   tests (0.20 vs 0.25 and 0.30, 0.25 vs 0.30), each 2/1024, Holm 3 x 2/1024 = 0.0059. "0.25 is
+#   the optimum" does not hold; "higher phi gives a higher loss" holds.
+# - robustness: stability, iod and regret give the same sum of medians in every run: not testable.
 # A folder whose conditions do not meet the same seeds, or that lacks runs.csv, is refused in one
 # line and --out is not written.
 # Usage: verdicts_test.sh SOURCE_DIR
@@ -23,17 +28,26 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 mkdir "$dir/f"
-echo '{"plan": {"worlds": ["sar"], "config": "paper", "backend": "grid"}, "cells": []}' >"$dir/f/results.json"
+echo '{"plan": {"worlds": ["sar"], "config": "paper", "backend": "grid"}, "cells":
+  [{"experiment": "robustness", "world": "sar", "condition": "stability", "rpb": {"phi": 0.25}}]}' \
+  >"$dir/f/results.json"
 awk 'BEGIN {
-  print "experiment,world,condition,run,seed,mean_loss,mean_gamma_c,mean_greedy_end,mean_greedy_loss"
+  print "experiment,world,condition,run,seed," \
+        "mean_loss,mean_gamma_c,mean_greedy_end,mean_greedy_loss,sum_median"
   for (k = 0; k < 10; k++) {
     s = 100 + k
-    printf "nonstationary,sar,rpb,%d,%d,0,0,0,0\n", k, s
-    printf "nonstationary,sar,sql,%d,%d,%d,%d,0,0\n", k, s, k + 1, -(k + 1)
-    printf "nonstationary,sar,rfpb,%d,%d,0,%.1f,0,0\n", k, s, (k < 9 ? -(1 + k / 10) : -2.1)
-    printf "stationary,sar,rpb,%d,%d,0,0,0,0\n", k, s
-    printf "stationary,sar,sql,%d,%d,0,%d,0,0\n", k, s, -(k + 1)
-    printf "stationary,sar,sql-keep,%d,%d,0,%d,0,0\n", k, s, -(k + 1)
+    printf "phi,sar,phi-0.20,%d,%d,0,0,0,0,0\n", k, s
+    printf "phi,sar,phi-0.25,%d,%d,%d,0,0,0,0\n", k, s, k + 1
+    printf "phi,sar,phi-0.30,%d,%d,%d,0,0,0,0\n", k, s, 2 * (k + 1)
+    printf "robustness,sar,stability,%d,%d,0,0,0,0,%d\n", k, s, k
+    printf "robustness,sar,iod,%d,%d,0,0,0,0,%d\n", k, s, k
+    printf "robustness,sar,regret,%d,%d,0,0,0,0,%d\n", k, s, k
+    printf "nonstationary,sar,rpb,%d,%d,0,0,0,0,0\n", k, s
+    printf "nonstationary,sar,sql,%d,%d,%d,%d,0,0,0\n", k, s, k + 1, -(k + 1)
+    printf "nonstationary,sar,rfpb,%d,%d,0,%.1f,0,0,0\n", k, s, (k < 9 ? -(1 + k / 10) : -2.1)
+    printf "stationary,sar,rpb,%d,%d,0,0,0,0,0\n", k, s
+    printf "stationary,sar,sql,%d,%d,0,%d,0,0,0\n", k, s, -(k + 1)
+    printf "stationary,sar,sql-keep,%d,%d,0,%d,0,0,0\n", k, s, -(k + 1)
   }
 }' >"$dir/f/runs.csv"
 py=/usr/bin/python3
@@ -64,6 +78,13 @@ has "$out" "| stationary | sar | stationary | loss | online | 0 | sql-keep | 0 |
 test_row="| nonstationary | sar | equiv ±2 | rpb | rfpb | mean_gamma_c | 10 | 0 | -1.47 | +1.47 | +1.00 "
 test_row+="| 0.002 | 0.014 |"
 has "$out" "$test_row"
+r=$(row "φ: the paper's threshold (0.25 on SAR, 0.15 on DST and RG) has the lowest loss")
+has "$r" "| **does not hold** | — | best 0.20 (loss 0); 0.25 5.5, significantly worse (Holm p 0.0059) |"
+r=$(row "φ on SAR: thresholds above 0.25 give a significantly higher loss")
+has "$r" "| **holds** | — | loss at 0.25: 5.5; significantly higher at 0.30; not higher at none |"
+r=$(row "Robustness: regret gives the best reward of the five metrics")
+has "$r" "| **not testable** | — | every metric gives the same sum of medians in all 10 runs |"
+has "$out" "| phi | 3 |"
 # Refusals: one line, non-zero, nothing written.
 sed 's/^stationary,sar,sql,3,103,/stationary,sar,sql,3,999,/' "$dir/f/runs.csv" >"$dir/unpaired.csv"
 cp -r "$dir/f" "$dir/g" && mv "$dir/unpaired.csv" "$dir/g/runs.csv"
