@@ -357,7 +357,7 @@ def sweep_claims(j):
         best_of = {d: min(cs, key=lambda c: np.nanmean(f.values("distance", w, c, "mean_loss")))
                    for d, cs in by.items()}
         fam = j.family("distance")
-        best, means, _ = best_against_rest(fam, w, list(best_of.values()), "sum_median")
+        means = {c: float(np.nanmean(f.values("distance", w, c, "sum_median"))) for c in best_of.values()}
         euclid = best_of["euclidean"]
         tests = {d: fam.test("diff", w, euclid, c, "sum_median") for d, c in best_of.items() if d != "euclidean"}
 
@@ -516,6 +516,31 @@ def control_tests(j):
     return rows
 
 
+def repeated_runs(f):
+    """Per world: (distance conditions, those whose every run repeats a phi condition's or an earlier
+    distance condition's run of the same seed, the runs, the runs that repeat nothing). Runs are equal
+    when every measure of runs.csv is (docs/RESULTS.md, "Time")."""
+    measures = ("mean_loss", "sum_median", "mean_gamma_c", "mean_greedy_end", "mean_greedy_loss")
+    out = []
+    for w in f.worlds:
+        def runs_of(experiment, c):
+            return tuple((seed, tuple(r.get(m) for m in measures)) for _, seed, r in f.runs[(experiment, w, c)])
+        seen = {runs_of("phi", c) for c in f.conditions("phi", w)}
+        conds = f.conditions("distance", w)
+        repeats = runs = fresh = 0
+        for c in conds:
+            mine = runs_of("distance", c)
+            runs += len(mine)
+            if mine in seen:
+                repeats += 1
+            else:
+                fresh += len(mine)
+            seen.add(mine)
+        if conds:
+            out.append((w, len(conds), repeats, runs, fresh))
+    return out
+
+
 def main():
     args = sys.argv[1:]
     if not args or args[0].startswith("-"):
@@ -599,6 +624,14 @@ def markdown(path, f, j, results, control_rows, controls_path):
             lines.append(f"| {t['family']} | {w} | {exp} | {metric} | {scoring} | {t['mean_a']:.4g} | {control} | "
                          f"{t['mean_b']:.4g} | {t['diff']:+.4g} | {t['r']:+.2f} | {fmt_p(t['p'])} | "
                          f"{fmt_p(t['p_holm'])} | {word} |")
+    repeats = repeated_runs(f)
+    if repeats:
+        lines += ["", "## Distance runs that repeat others (identical measures in every run)", "",
+                  "| world | distance conditions | repeating a phi or earlier distance condition | runs "
+                  "| runs repeating none |", "| --- | --- | --- | --- | --- |"]
+        lines += [f"| {w} | {n} | {r} | {runs} | {fresh} |" for w, n, r, runs, fresh in repeats]
+        lines.append(f"| all | {sum(t[1] for t in repeats)} | {sum(t[2] for t in repeats)} | "
+                     f"{sum(t[3] for t in repeats)} | {sum(t[4] for t in repeats)} |")
     lines += ["", "## Families (Holm's correction runs over each)", "", "| family | tests |", "| --- | --- |"]
     lines += [f"| {fam.name} | {len(fam.tests)} |" for fam in j.families.values()]
     lines += ["", "## Every test", "",

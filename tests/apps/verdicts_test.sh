@@ -19,6 +19,10 @@
 #   tests (0.20 vs 0.25 and 0.30, 0.25 vs 0.30), each 2/1024, Holm 3 x 2/1024 = 0.0059. "0.25 is
 #   the optimum" does not hold; "higher phi gives a higher loss" holds.
 # - robustness: stability, iod and regret give the same sum of medians in every run: not testable.
+# - distance: euclidean-phi-0.2 repeats phi-0.20's runs (every measure equal), cosine-phi-0.1 has
+#   the sum of medians k, above Euclidean's 0 in nine runs (run 0 ties and is dropped): one test,
+#   2 / 2^9 = 0.0039, alone in its family, so Euclidean is significantly below cosine and "Euclidean
+#   is the best" does not hold; of the 20 distance runs, 10 repeat none.
 # A folder whose conditions do not meet the same seeds, or that lacks runs.csv, is refused in one
 # line and --out is not written.
 # Usage: verdicts_test.sh SOURCE_DIR
@@ -42,6 +46,8 @@ awk 'BEGIN {
     printf "robustness,sar,stability,%d,%d,0,0,0,0,%d\n", k, s, k
     printf "robustness,sar,iod,%d,%d,0,0,0,0,%d\n", k, s, k
     printf "robustness,sar,regret,%d,%d,0,0,0,0,%d\n", k, s, k
+    printf "distance,sar,euclidean-phi-0.2,%d,%d,0,0,0,0,0\n", k, s
+    printf "distance,sar,cosine-phi-0.1,%d,%d,0,0,0,0,%d\n", k, s, k
     printf "nonstationary,sar,rpb,%d,%d,0,0,0,0,0\n", k, s
     printf "nonstationary,sar,sql,%d,%d,%d,%d,0,0,0\n", k, s, k + 1, -(k + 1)
     printf "nonstationary,sar,rfpb,%d,%d,0,%.1f,0,0,0\n", k, s, (k < 9 ? -(1 + k / 10) : -2.1)
@@ -85,6 +91,12 @@ has "$r" "| **holds** | — | loss at 0.25: 5.5; significantly higher at 0.30; n
 r=$(row "Robustness: regret gives the best reward of the five metrics")
 has "$r" "| **not testable** | — | every metric gives the same sum of medians in all 10 runs |"
 has "$out" "| phi | 3 |"
+r=$(row "Distance: Euclidean is the best of the four")
+has "$r" "| **does not hold** | — | Euclidean (at φ 0.2) 0; the same sum of medians in every run as none;"
+has "$r" "significantly above none; tied with none; below cosine |"
+test_row="| distance | sar | diff | euclidean-phi-0.2 | cosine-phi-0.1 | sum_median | 10 | 0 | 4.5 | -4.5 | -1.00 "
+has "$out" "$test_row| 0.0039 | 0.0039 |"
+has "$out" "| sar | 2 | 1 | 20 | 10 |"
 # Refusals: one line, non-zero, nothing written.
 sed 's/^stationary,sar,sql,3,103,/stationary,sar,sql,3,999,/' "$dir/f/runs.csv" >"$dir/unpaired.csv"
 cp -r "$dir/f" "$dir/g" && mv "$dir/unpaired.csv" "$dir/g/runs.csv"
