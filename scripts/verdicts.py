@@ -199,11 +199,13 @@ class Judge:
             self.families[name] = Family(name, folder or self.f, experiment)
         return self.families[name]
 
-    def claim(self, text, rule, per_world, scorings=("online",), existential=False):
+    def claim(self, text, rule, per_world, scorings=("online",), existential=False, joint=None):
         """per_world(world, scoring) -> a function of no arguments giving (ok, evidence) once the families are
-        adjusted, or None (no data). ok: True, False, or None (not testable)."""
+        adjusted, or None (no data). ok: True, False, or None (not testable). joint, where given, takes
+        {world: (ok, evidence)} and gives the verdict of a claim about the worlds together."""
         pending = {s: {w: per_world(w, s) for w in self.f.worlds} for s in scorings}
-        self.claims.append({"claim": text, "rule": rule, "pending": pending, "existential": existential})
+        self.claims.append({"claim": text, "rule": rule, "pending": pending, "existential": existential,
+                            "joint": joint})
 
     def judge(self):
         for fam in self.families.values():
@@ -215,7 +217,8 @@ class Judge:
                 results = {w: fn() for w, fn in per.items() if fn is not None}
                 results = {w: r for w, r in results.items() if r is not None}
                 row["evidence"][scoring] = {w: e for w, (_, e) in results.items()}
-                row["verdicts"][scoring] = verdict(results, c["existential"])
+                row["verdicts"][scoring] = (c["joint"](results) if c["joint"] and results else
+                                            verdict(results, c["existential"]))
             out.append(row)
         return out
 
@@ -310,6 +313,27 @@ def sweep_claims(j):
             return ok, (f"loss at {paper:g}: {tests[higher[0]]['mean_a']:.3g}; significantly higher at "
                         f"{', '.join(worse) or 'none'}; not higher at {', '.join(rest) or 'none'}")
         return result
+
+    def phi_good(w, _s):
+        conds = f.conditions("phi", w)
+        if not conds:
+            return None
+        best, means, tests = best_against_rest(phi, w, conds, "mean_loss")
+
+        def result():
+            good = [best] + [c for c, t in tests.items() if not significant(t)]
+            return good, f"best {best[4:]}; best or tied: {', '.join(sorted(c[4:] for c in good))}"
+        return result
+
+    def one_fits_none(results):
+        common = set.intersection(*(set(good) for good, _ in results.values()))
+        if len(results) < 2:
+            return "not testable"
+        return ("holds" if not common else
+                f"does not hold: {', '.join(sorted(c[4:] for c in common))} best or tied in every world")
+
+    j.claim("φ: no one threshold fits every world",
+            "no φ is the best or not significantly worse than the best in every world", phi_good, joint=one_fits_none)
 
     j.claim("φ on SAR: thresholds above 0.25 give a significantly higher loss",
             "each φ above 0.25 has a loss significantly above 0.25's", phi_higher)

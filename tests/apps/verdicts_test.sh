@@ -86,6 +86,8 @@ test_row+="| 0.002 | 0.014 |"
 has "$out" "$test_row"
 r=$(row "φ: the paper's threshold (0.25 on SAR, 0.15 on DST and RG) has the lowest loss")
 has "$r" "| **does not hold** | — | best 0.20 (loss 0); 0.25 5.5, significantly worse (Holm p 0.0059) |"
+r=$(row "φ: no one threshold fits every world")  # a claim about worlds together: one world cannot test it
+has "$r" "| **not testable** | — | best 0.20; best or tied: 0.20 |"
 r=$(row "φ on SAR: thresholds above 0.25 give a significantly higher loss")
 has "$r" "| **holds** | — | loss at 0.25: 5.5; significantly higher at 0.30; not higher at none |"
 r=$(row "Robustness: regret gives the best reward of the five metrics")
