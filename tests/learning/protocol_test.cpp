@@ -235,8 +235,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Pinned{"sar", Backend::kBullet, Algorithm::kRpb, 0x2dd5f4825803a08d},
                       Pinned{"dst", Backend::kGrid, Algorithm::kRpb, 0x8bf76e1f3bcec51b},
                       Pinned{"dst-convex", Backend::kBullet, Algorithm::kSql, 0xfcc44536cc59a7ca},
-                      Pinned{"rg", Backend::kGrid, Algorithm::kSqlKeep, 0xb2bee6dea8e8be27},
-                      Pinned{"rg", Backend::kBullet, Algorithm::kRpb, 0x6aee0f26203f6fa6}),
+                      Pinned{"rg", Backend::kGrid, Algorithm::kSqlKeep, 0x681ddde07b75261e},
+                      Pinned{"rg", Backend::kBullet, Algorithm::kRpb, 0xd0d525c61289d0dc}),
     [](const auto& info) {
       std::string name = std::string(info.param.world) + "_" + std::string(backend_name(info.param.backend)) +
                          "_" + std::string(algorithm_name(info.param.algorithm));

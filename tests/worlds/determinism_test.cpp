@@ -60,6 +60,34 @@ TEST_P(Determinism, SeededResetReplaysAFreshWorldBitForBit) {
   EXPECT_EQ(trajectory_hash(*used, 5000, 42), trajectory_hash(*fresh, 5000, 42));
 }
 
+// Common random numbers (docs/algorithms.md, "Seeds"): layouts, starts, relocations, death times
+// and drifts are drawn per episode from the seed, and a step's chance (RG's attacks) from a stream
+// of its own, so two policies of one seed (two algorithms' runs) meet the same layouts throughout.
+TEST_P(Determinism, TwoPoliciesOfOneSeedMeetTheSameLayouts) {
+  auto layouts = [](std::uint64_t policy_seed) {
+    auto world = make_world({.name = GetParam().world,
+                             .backend = GetParam().backend,
+                             .random_layout = true,
+                             .relocation = {.every_episodes = 2, .fraction = 0.25}});
+    Rng policy(policy_seed);
+    std::vector<Layout> seen;
+    world->reset(99);
+    seen.push_back(world->layout());
+    for (int episode = 1; episode < 40; ++episode) {
+      for (int step = 0; step < 1000; ++step) {
+        const StepResult r = world->step(static_cast<int>(policy.below(kActionCount)));
+        if (r.terminated || r.truncated) break;
+      }
+      world->reset();
+      seen.push_back(world->layout());
+    }
+    return seen;
+  };
+  const std::vector<Layout> a = layouts(1), b = layouts(2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t e = 0; e < a.size(); ++e) EXPECT_TRUE(a[e] == b[e]) << "episode " << e + 1;
+}
+
 TEST_P(Determinism, LongTrajectoryMatchesItsPinnedHash) {
   auto world = nonstationary(GetParam().world, GetParam().backend);
   const std::uint64_t h = trajectory_hash(*world, 20000, 2026);
@@ -73,8 +101,8 @@ INSTANTIATE_TEST_SUITE_P(Worlds, Determinism,
                                            Case{"dst", Backend::kBullet, 0x9e60f83d8043889b},
                                            Case{"dst-convex", Backend::kGrid, 0xa990f856c00356a6},
                                            Case{"dst-convex", Backend::kBullet, 0x701b38971c8f32a9},
-                                           Case{"rg", Backend::kGrid, 0x3f78fb7c59a0afb3},
-                                           Case{"rg", Backend::kBullet, 0xe68b4c02220d076d}),
+                                           Case{"rg", Backend::kGrid, 0xd701752e92e11a11},
+                                           Case{"rg", Backend::kBullet, 0x1e3b5bcb4b475d1f}),
                          [](const auto& info) {
                            std::string name = std::string(info.param.world) + "_" +
                                               std::string(backend_name(info.param.backend));

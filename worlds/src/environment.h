@@ -45,6 +45,7 @@ class Environment final : public World {
     episode_events_ = 0;
     if (seed) {
       rng_.seed(*seed);
+      chance_rng_.seed(derive_seed(*seed, kChanceStream));
       motion_.seed(derive_seed(*seed, kMotionNoiseStream));
       episode_ = 0;
       Layout fresh = options_.random_layout ? random_layout(base_, relocation_, rng_) : base_;
@@ -146,7 +147,7 @@ class Environment final : public World {
     }
     ++step_;
     before_ = state_;
-    WorldChance chance(rng_);
+    WorldChance chance(chance_rng_);
     const Outcome out = Rules::step(model_, state_, move, step_, chance);
     if (out.teleport >= 0) motion_.place(out.teleport, step_);
     assert(out.reward.allFinite() && "reward is not finite");
@@ -323,12 +324,19 @@ class Environment final : public World {
   typename Rules::Model model_;
   WorldSpec spec_;
   bool random_start_;
+  // Common random numbers (docs/algorithms.md, "Seeds"): rng_ draws what is drawn per episode
+  // (layouts, starts, relocations, the episode's own draws such as death times, drifts), the same
+  // for every policy of a seed; chance_rng_ draws a step's chance (an attack), whose number of
+  // draws depends on where the policy goes, so that it never shifts rng_'s sequence.
   Rng rng_;
+  Rng chance_rng_;
   std::int64_t episode_ = 0;
   std::uint32_t episode_events_ = 0;
   PhysicsSettings physics_;  // the physics in force now (drift changes it)
   // The stream of the motion's noise under a seeded reset's seed (derive_seed, rng.h).
   static constexpr std::uint64_t kMotionNoiseStream = 0x6d6f74696f6eULL;
+  // The stream of a step's chance draws under a seeded reset's seed.
+  static constexpr std::uint64_t kChanceStream = 0x6368616e6365ULL;
 };
 
 }  // namespace rpb

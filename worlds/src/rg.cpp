@@ -52,6 +52,9 @@ void RgRules::describe(const Model& m, const State& s, std::vector<Body>& items)
 const WorldDefinition& rg_world() {
   static const WorldDefinition definition = define_world<RgRules>({
       .name = "rg",
+      // 2: the attack draws have a stream of their own, so every policy of a seed meets the same
+      // layouts (docs/algorithms.md, "Seeds"); version 1's runs differ after the first attack.
+      .version = 2,
       .objectives = {"resources", "enemy"},
       .title = "Resource Gathering: bring gold and gems home past the enemies",
       .map_symbols = "GDE",

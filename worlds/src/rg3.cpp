@@ -24,6 +24,8 @@ void Rg3Rules::describe(const Model& m, const State& s, std::vector<Body>& items
 const WorldDefinition& rg3_world() {
   static const WorldDefinition definition = define_world<Rg3Rules>({
       .name = "rg3",
+      // 2: the attack draws have a stream of their own (docs/algorithms.md, "Seeds").
+      .version = 2,
       .objectives = {"enemy", "gold", "gem"},
       .title = "Resource Gathering with three objectives, as MO-Gymnasium defines it",
       .map_symbols = "GDE",
