@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """The paper's claims, judged on one `rpb experiment all` folder, under one multiple-comparison policy.
 
-Usage: /usr/bin/python3 scripts/verdicts.py DIR [--controls INIT_DIR] [--out FILE.md] [--json FILE.json]
+Usage: /usr/bin/python3 scripts/verdicts.py DIR [--controls INIT_DIR] [--held-out PHI_DIR] [--out FILE.md]
+                                          [--json FILE.json]
 
 Reads DIR/results.json and DIR/runs.csv only (the committed records; no per-preference file), and,
 with --controls, the runs.csv of an `rpb experiment init` folder of the same configuration, whose
-sql-keep runs (SQ-L keeping its policy across changes) are the control for bootstrapping.
+sql-keep runs (SQ-L keeping its policy across changes) are the control for bootstrapping; with
+--held-out, the runs.csv of a phi sweep of the same configuration on other seeds, on which the phi
+chosen on DIR's sweep (the lowest mean loss) is tested against the paper's (its own family).
 
 The policy (docs/RESULTS.md, "How the claims are judged"), used for every test:
 - Every test is on the run-level measures of runs.csv, paired by run (the seeds are checked).
@@ -514,6 +517,35 @@ def baselines_claim(j):
                 "equivalent (TOST, online reward)", rule)
 
 
+def held_out_claim(j, held):
+    """The phi chosen on this folder's sweep against the paper's phi, on the held-out folder's runs."""
+    fam = j.family("phi", held, name="phi (held-out)")
+    f = j.f
+    for w in f.worlds:
+        mine = {s for c in f.conditions("phi", w) for _, s in f.seeds("phi", w, c)}
+        theirs = {s for c in held.conditions("phi", w) for _, s in held.seeds("phi", w, c)}
+        if mine & theirs:
+            raise InputError(f"{held.path} shares seeds with {f.path} in {w}: it holds no held-out runs")
+
+    def rule(w, _s):
+        paper = paper_phi(f, w)
+        conds = f.conditions("phi", w)
+        if paper is None or not conds or phi_name(paper) not in held.conditions("phi", w):
+            return None
+        chosen = min(conds, key=lambda c: np.nanmean(f.values("phi", w, c, "mean_loss")))
+        if chosen == phi_name(paper):
+            n = len(held.values("phi", w, chosen, "mean_loss"))
+            return lambda: (True, f"the paper's {paper:g} is the choice; nothing to test ({n} held-out runs)")
+        t = fam.test("diff", w, chosen, phi_name(paper), "mean_loss")
+        if t is None:
+            return None
+        return lambda: (sign(t) != 1, f"chosen {chosen[4:]}: held-out loss {t['mean_a']:.3g} vs the paper's "
+                        f"{paper:g} {t['mean_b']:.3g} ({t['n']} runs, r {t['r']:+.2f}, Holm p {fmt_p(t['p_holm'])})")
+
+    j.claim("φ on held-out seeds: the paper's φ is not worse than the φ chosen on the sweep's own runs",
+            "the paper's φ not significantly above the chosen φ in loss, on runs of other seeds", rule)
+
+
 def control_tests(j):
     """RPB against the controls of bootstrapping, per world, experiment, metric and scoring: the
     comparisons' own sql-keep and rpb-never (RPB with phi above every change) where the folder has
@@ -584,6 +616,8 @@ def main():
         controls = Folder(option("--controls"), need_results=False) if option("--controls") else None
         j = Judge(f, controls)
         sweep_claims(j)
+        if option("--held-out"):
+            held_out_claim(j, Folder(option("--held-out"), need_results=False))
         comparison_claims(j)
         baselines_claim(j)
         control_rows = control_tests(j)

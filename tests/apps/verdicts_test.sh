@@ -99,6 +99,26 @@ has "$r" "significantly above none; tied with none; below cosine |"
 test_row="| distance | sar | diff | euclidean-phi-0.2 | cosine-phi-0.1 | sum_median | 10 | 0 | 4.5 | -4.5 | -1.00 "
 has "$out" "$test_row| 0.0039 | 0.0039 |"
 has "$out" "| sar | 2 | 1 | 20 | 10 |"
+# Held-out seeds: the sweep chooses 0.20 (lowest loss); on other seeds (200 + k) the paper's 0.25 has
+# loss 0 and 0.20 has k + 1, so the chosen phi is worse in all ten pairs: 2/1024, alone in its family,
+# and the paper's phi is not worse than the choice. A "held-out" folder with the sweep's own seeds
+# is refused.
+mkdir "$dir/h"
+awk 'BEGIN {
+  print "experiment,world,condition,run,seed,mean_loss,mean_gamma_c,mean_greedy_end,mean_greedy_loss,sum_median"
+  for (k = 0; k < 10; k++) {
+    printf "phi,sar,phi-0.20,%d,%d,%d,0,0,0,0\n", k, 200 + k, k + 1
+    printf "phi,sar,phi-0.25,%d,%d,0,0,0,0,0\n", k, 200 + k
+  }
+}' >"$dir/h/runs.csv"
+"$py" "$src/scripts/verdicts.py" "$dir/f" --held-out "$dir/h" --out "$dir/vh.md"
+r=$(grep -F "| φ on held-out seeds" "$dir/vh.md")
+has "$r" "| **holds** | — | chosen 0.20: held-out loss 5.5 vs the paper's 0.25 0 (10 runs, r +1.00, Holm p 0.002) |"
+has "$(cat "$dir/vh.md")" "| phi (held-out) | 1 |"
+if "$py" "$src/scripts/verdicts.py" "$dir/f" --held-out "$dir/f" >/dev/null 2>"$dir/err"; then
+  fail "a held-out folder with the sweep's own seeds was accepted"
+fi
+grep -q "shares seeds with" "$dir/err" || fail "the shared seeds' message: $(cat "$dir/err")"
 # Refusals: one line, non-zero, nothing written.
 sed 's/^stationary,sar,sql,3,103,/stationary,sar,sql,3,999,/' "$dir/f/runs.csv" >"$dir/unpaired.csv"
 cp -r "$dir/f" "$dir/g" && mv "$dir/unpaired.csv" "$dir/g/runs.csv"
