@@ -9,15 +9,15 @@
 // item_position_at; the new cell is read back from the pose by cell_at. An item counts as touched
 // when the agent overlaps it at the end of the action, or overlaps it during the action without
 // having overlapped it at the start.
-// ForceMotion is the force dynamics (docs/worlds.md, "Force dynamics"): the agent is a
-// physics::PlanarDisc among the same walls and obstacles; an action is a thrust in the action's
-// direction, with seeded noise in direction and magnitude, for `ticks_per_action` ticks; the
-// agent keeps its velocity between actions. Items are touched by the same rule, their overlap
-// volumes tested as circles of `sensor_radius`.
-// With rolling debris (ForceSettings::debris, docs/worlds.md "Rolling debris") the agent and the
-// debris lying this episode move together as a physics::PlanarSystem; without, the agent alone
-// as a PlanarDisc, exactly as before debris existed. With pursuit (ForceSettings::pursuit) the
-// pursuing items move by `pursue` after each tick and are touched where they are.
+// ForceMotion is the force dynamics (docs/worlds.md, "Force dynamics"): the agent is a free
+// rigid body in a physics::Scene's free scene (gravity, a floor, the same walls and obstacles as
+// servo, per-body materials); an action is a thrust in the action's direction, with seeded noise
+// in direction and magnitude, applied at every Bullet step of its `ticks_per_action` ticks of
+// `steps_per_tick` steps; the agent keeps its velocity between actions. Items are touched by the
+// same rule as servo, their overlap volumes tested as circles of `sensor_radius`. Rolling debris
+// (ForceSettings::debris, "Rolling debris") and pursuers (ForceSettings::pursuit, "Pursuing
+// enemies") are Bullet balls; a pursuer touches the agent by Bullet contact. A layout's floors
+// ("Floors and slopes") are the scene's triangle-mesh floor.
 // Every motion has `debris` (the debris bodies where they are now; none but in the force
 // dynamics), `seed` (the noise stream, from each seeded reset), `set_physics` (drift; only
 // the force dynamics drifts) and `velocity_classes` (the factor the velocity class multiplies the
