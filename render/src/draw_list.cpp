@@ -109,8 +109,11 @@ DrawList extract_draw_list(const Snapshot& snap) {
     }
     const double base = lift(b.x, b.y);
     item.z += base;
-    if (!snap.floor.empty() && look.shape == Shape::kBox && item.sz >= 0.5 &&
-        item.z - item.sz / 2 <= base + 1e-9) {
+    // Walls, obstacles and rock are the boxes that are no item of the layout (the home pad, also
+    // none, is a flat plate).
+    const bool solid =
+        look.shape == Shape::kBox && b.item < 0 && b.kind != BodyKind::kAgent && item.sz >= 0.1;
+    if (!snap.floor.empty() && solid && item.z - item.sz / 2 <= base + 1e-9) {
       // A wall, obstacle or rock standing on the floor reaches down to the lowest floor, so that no
       // gap shows under it.
       const double bottom = std::min(lowest, base) - 0.05, top = item.z + item.sz / 2;

@@ -187,6 +187,63 @@ Bounds bounds(const Camera& cam, int rows, int cols) {
   return b;
 }
 
+TEST(DrawList, OnAFloorEverythingStandsOnItAndSolidsReachDownToItsLowestPoint) {
+  // dst's seabed falls east at 5 degrees (tan 5 deg = 0.0875 m per metre, 0 at column 0): a
+  // treasure's chest stands that much lower per column, the list carries the floors for the ground,
+  // and rock and walls (solid boxes) reach down to the lowest floor corner, 9.5 x 0.0875 = 0.83 m
+  // down.
+  const Layout flat = canonical_layout("dst");
+  const Layout sloped = parse_map(canonical_map_text("slopes/dst-seabed"), "dst-seabed.map");
+  auto list_of = [](const Layout& layout) {
+    auto world = make_world({.name = "dst", .backend = Backend::kGrid, .layout = layout});
+    world->reset(1);
+    return extract_draw_list(world->snapshot());
+  };
+  const DrawList a = list_of(flat), b = list_of(sloped);
+  EXPECT_TRUE(a.floor.empty());
+  EXPECT_EQ(b.floor, sloped.floor);
+  const double rise = std::tan(5 * 3.141592653589793 / 180);
+  const DrawItem* chest_flat = find_at(a, BodyKind::kTreasure, 9, 0);  // the 124 chest, column 9
+  const DrawItem* chest = find_at(b, BodyKind::kTreasure, 9, 0);
+  ASSERT_TRUE(chest_flat && chest);
+  EXPECT_NEAR(chest->z, chest_flat->z - 9 * rise, 1e-12);
+  double lowest = 0;
+  for (const DrawItem& item : b.items)
+    if (item.kind == BodyKind::kWall) lowest = std::min(lowest, item.z - item.sz / 2);
+  // At least down to the lowest corner (and 5 cm below); no lower than the east wall's own
+  // footing, whose centre (x = 10) lies 10 x 0.0875 m down.
+  EXPECT_LE(lowest, -9.5 * rise - 0.05 + 1e-9);
+  EXPECT_GE(lowest, -10 * rise - 0.05 - 1e-9);
+}
+
+TEST(DrawList, ADebrisBallCarriesABandTurnedAsTheBallIs) {
+  // sar's force dynamics with debris: pushed west, the debris at (4, 3) rolls; its band is a
+  // cylinder at the ball's centre carrying the ball's orientation, which is no longer the identity.
+  WorldOptions o{.name = "sar", .fixed_start = true, .debris = true};
+  o.physics.dynamics = Dynamics::kForce;
+  auto world = make_world(o);
+  world->reset(5);
+  for (int i = 0; i < 6; ++i) world->step(kWest);
+  const Snapshot snap = world->snapshot();
+  const DrawList list = extract_draw_list(snap);
+  int bands = 0;
+  for (const Body& body : snap.bodies) {
+    if (body.kind != BodyKind::kDebris) continue;
+    const auto band = std::find_if(list.items.begin(), list.items.end(), [&](const DrawItem& item) {
+      return item.kind == BodyKind::kDebris && item.shape == Shape::kCylinder && item.x == body.x &&
+             item.y == body.y;
+    });
+    ASSERT_NE(band, list.items.end());
+    EXPECT_EQ(band->turn, body.turn);
+    ++bands;
+  }
+  EXPECT_EQ(bands, 3);
+  EXPECT_NE(snap.bodies.size(), 0u);
+  const auto pushed = std::find_if(snap.bodies.begin(), snap.bodies.end(),
+                                   [](const Body& b) { return b.kind == BodyKind::kDebris; });
+  EXPECT_NE(pushed->turn, (std::array<double, 4>{1, 0, 0, 0}));  // the first debris, (4, 3), rolled
+}
+
 TEST(Camera, TheObliqueViewFillsTheFrameAt4To3And16To9) {
   for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1280, 720}})
     for (const auto& [rows, cols] : {std::pair{9, 9}, std::pair{11, 10}, std::pair{5, 5}}) {

@@ -60,6 +60,11 @@ TEST(Floors, BadFloorLinesAreRefusedWithTheirLine) {
             "m.map:11:1: the floor of cell 0,2 would lie 11 m high, beyond +-10");
   EXPECT_EQ(error("floor 1 1 height=1 colour=red\n"),
             "m.map:11:1: unknown floor option 'colour' (expected height, down, angle, rise_x or rise_y)");
+  EXPECT_EQ(
+      error("floor 1 1 rise_x=0.9 rise_y=0.9\n"),
+      "m.map:11:1: the floor rises 1.2727922061357855 m per metre at its steepest, more than 1 (45 degrees)");
+  EXPECT_EQ(error("floor 1 1 height=1 height=2\n"), "m.map:11:1: floor option 'height' given twice");
+  EXPECT_EQ(parse_map(open_map("floor 1 1 rise_x=1\n"), "m.map").floor[7].rise_x, 1.0);  // exactly 45 degrees
   EXPECT_EQ(error("floor 1\n"),
             "m.map:11:1: expected 'floor ROW COL [ROW2 COL2] height=H [down=DIRECTION angle=DEGREES]'");
 }
@@ -114,7 +119,7 @@ TEST(Floors, AnIdleAgentSlidesDownASlopeAtGSinThetaCosThetaAcross) {
 TEST(Floors, AThrustCarriesFartherDownhillThanUphill) {
   // One action of 16 N from rest in the middle of a plane falling east at 10 degrees, under the
   // drag of 4 /s: gravity adds g sin(10 deg) cos(10 deg) = 1.68 m/s^2 east to the thrust's 16, so
-  // east goes farther than west, by about 2 x 1.68 / 16 of the 0.37 m an action covers (7.8 cm).
+  // east goes farther than west.
   auto travel = [](int action) {
     const auto world = make_world(force_on("floor 0 0 5 5 height=0 down=east angle=10\n", 16, 4));
     world->reset(1);
@@ -123,8 +128,17 @@ TEST(Floors, AThrustCarriesFartherDownhillThanUphill) {
     world->step(action);
     return std::abs(agent(*world).x - x0);
   };
+  // Hand value: the accelerations differ by 2 g sin(theta) cos(theta) = 3.355 m/s^2, so the
+  // distances by (3.355 / k) (tau - (1 - e^{-k tau}) / k) = 0.0771 m (tau 0.25 s, k 4 /s). Bullet's
+  // distances lag their closed forms by (h/2) |dv|, which differ by (h/2) (3.355 / k) (1 - e^{-k tau})
+  // = 0.0083 m; and each agent's first step falls freely onto the plane, gaining g h sin(theta)
+  // cos(theta) downhill for the rest of the action, which adds to east's distance and takes from
+  // west's: 2 x 1.678 x h x 0.25 = 0.026 m.
   const double east = travel(kEast), west = travel(kWest);
-  EXPECT_GT(east, west + 0.01);
+  const double da = 2 * kG * std::sin(10 * kPi / 180) * std::cos(10 * kPi / 180), k = 4, tau = 0.25;
+  const double expected = (da / k) * (tau - (1 - std::exp(-k * tau)) / k);
+  const double tolerance = kStep / 2 * (da / k) * (1 - std::exp(-k * tau)) + da * kStep * tau + kFloat;
+  EXPECT_NEAR(east - west, expected, tolerance);
 }
 
 TEST(Floors, TheGridModelAndServoIgnoreTheFloor) {

@@ -22,6 +22,7 @@ constexpr std::size_t kMaxPathCells = 4096;  // as many as the cells of the larg
 constexpr long kMaxPeriod = 1'000'000;       // actions; far beyond every world's step limit
 constexpr double kMaxFloorHeight = 10.0;     // metres up or down: ten cells
 constexpr double kMaxSlopeDegrees = 45.0;    // steeper than any thrust climbs (16 N on 1 kg: 1.6 g)
+constexpr double kMaxRise = 1.0;             // tan 45 deg: metres up per metre along the steepest way
 // Values beyond this put the corner weights of a coverage set within 1e-8 of the simplex's
 // corners, closer than corner_weights tells weights apart (about 1e-9).
 constexpr double kMaxValue = 1e8;
@@ -350,12 +351,16 @@ class Parser {
     double height = 0.0, angle = 0.0;
     std::optional<double> rise[2];
     int down = -1;
+    std::vector<std::string> seen;
     for (; w < words.size(); ++w) {
       const std::string& kv = words[w];
       const auto eq = kv.find('=');
       if (eq == std::string::npos)
         fail(line, col, fmt::format("expected key=value but found '{}'", excerpt(kv)));
       const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end())
+        fail(line, col, fmt::format("floor option '{}' given twice", excerpt(key)));
+      seen.push_back(key);
       const std::optional<double> v = parse_number(value);
       if (key == "height") {
         if (!v || !(std::abs(*v) <= kMaxFloorHeight))
@@ -369,9 +374,8 @@ class Parser {
                fmt::format("angle '{}' must be 0 to {} degrees", excerpt(value), kMaxSlopeDegrees));
         angle = *v;
       } else if (key == "rise_x" || key == "rise_y") {
-        const double most = std::tan(kMaxSlopeDegrees * 3.141592653589793 / 180.0);
-        if (!v || !(std::abs(*v) <= most))
-          fail(line, col, fmt::format("{} '{}' must be a number within +-{}", key, excerpt(value), most));
+        if (!v || !std::isfinite(*v))
+          fail(line, col, fmt::format("{} '{}' must be a number of metres per metre", key, excerpt(value)));
         rise[key == "rise_x" ? 0 : 1] = *v;
       } else if (key == "down") {
         static constexpr std::string_view kDirections[] = {"east", "west", "north", "south"};
@@ -393,6 +397,11 @@ class Parser {
     const double tan_angle = std::tan(angle * 3.141592653589793 / 180.0);
     const double rx = down < 0 ? rise[0].value_or(0.0) : tan_angle * kUp[down][0];
     const double ry = down < 0 ? rise[1].value_or(0.0) : tan_angle * kUp[down][1];
+    // The steepest direction of the plane rises by hypot(rx, ry) per metre: at most tan 45 deg = 1.
+    if (!(std::hypot(rx, ry) <= kMaxRise))
+      fail(line, col,
+           fmt::format("the floor rises {} m per metre at its steepest, more than {} ({} degrees)",
+                       std::hypot(rx, ry), kMaxRise, kMaxSlopeDegrees));
     if (layout_.floor.empty()) layout_.floor.assign(static_cast<std::size_t>(layout_.cell_count()), {});
     const int r0 = static_cast<int>(std::min(corners[0], corners[2])),
               r1 = static_cast<int>(std::max(corners[0], corners[2]));
