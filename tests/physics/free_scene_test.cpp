@@ -35,7 +35,9 @@ void add_flat_floor(Scene& scene) { scene.add_floor_box({0, 0, -0.25}, {10, 10, 
 TEST(FreeScene, FreeFlightUnderThrustAndDragEndsEachStepAtTheClosedFormVelocity) {
   // dv/dt = F/m - k v from v0: v(t) = v0 e^{-kt} + (F/(mk)) (1 - e^{-kt}), x(t) its integral.
   // Semi-implicit Euler moves by h v(t_n) each step, so the position lags the integral by
-  // sum_n (h v(t_n) - int v) <= (h / 2) |v(T) - v(0)| + O(h^2) (the trapezoid's error).
+  // sum_n (h v(t_n) - int v) = (h / 2) (v(T) - v(0)) plus the trapezoid rule's next term, at most
+  // h^2 int |v''| / 12 = h^2 k |v0 - F/(mk)| (1 - e^{-kT}) / 12, which the 2 h^2 |F| / m allowed
+  // here exceeds for every case below (it also covers the float rounding of positions).
   for (const double h : {1.0 / 16, 1.0 / 32, 1.0 / 64}) {
     const double k = 4.0, m = 1.0, fx = 16.0, fy = -8.0, v0x = 3.0, v0y = 2.0;
     Scene scene(free_scene(h, k, 0.5));
@@ -83,6 +85,44 @@ TEST(FreeScene, TheReboundRatioEqualsTheRestitutionAtEverySpeedAndStep) {
           EXPECT_NEAR(rebound_ratio(h, speed, x0, e), e, kRebound)
               << "h " << h << " speed " << speed << " phase " << phase << " e " << e;
         }
+}
+
+TEST(FreeScene, ABounceUnderThrustLeavesTheMotionAlongTheWallAtItsClosedForm) {
+  // The case the planar engine got wrong: v0 = (3, 2) m/s, 16 N at 30 degrees for 0.5 s, then
+  // none, drag 4 /s, a wall's face at x = 1 m (the centre stops at 0.7), restitution 0.5. The wall
+  // is frictionless, so however often and wherever the agent bounces, its motion along the wall
+  // (y) is the closed form's, within the position lag (h/2) |dv_y|; across it (x) the agent never
+  // sinks into the wall by more than one step's travel at its speed, and it bounces (v_x changes
+  // sign): the closed form brings the centre to 0.7 m at 0.225 s; Bullet finds the overlap at the
+  // start of the next step and resolves it within that step, so by 0.225 s + 2 h.
+  for (const double h : {1.0 / 16, 1.0 / 32, 1.0 / 64}) {
+    const double k = 4.0, f = 16.0, angle = 3.141592653589793 / 6, v0x = 3.0, v0y = 2.0;
+    Scene scene(free_scene(h, k, 0.5));
+    add_flat_floor(scene);
+    scene.add_solid_box({1.5, 0, 0.5}, {0.5, 5, 0.5}, {.restitution = kWallRebound});
+    scene.place_agent({0, 0, 0.3});
+    scene.set_agent_velocity({v0x, v0y, 0});
+    const int steps = static_cast<int>(std::lround(1.0 / h)), thrust_steps = steps / 2;
+    bool bounced = false;
+    double deepest = 0;
+    for (int n = 1; n <= steps; ++n) {
+      if (n <= thrust_steps) scene.set_agent_force({f * std::cos(angle), f * std::sin(angle), 0});
+      scene.step();
+      const BodyState a = scene.agent();
+      if (a.velocity.x < 0 && n * h <= 0.225 + 2 * h) bounced = true;
+      deepest = std::max(deepest, a.position.x - 0.7);
+    }
+    // y: dv/dt = F_y - k v for 0.5 s, then dv/dt = -k v.
+    const double fy = f * std::sin(angle), e1 = std::exp(-k * 0.5);
+    const double v1 = v0y * e1 + fy / k * (1 - e1);
+    const double y1 = fy / k * 0.5 + (v0y - fy / k) * (1 - e1) / k;
+    const double y = y1 + v1 * (1 - e1) / k, vy = v1 * e1;
+    const BodyState a = scene.agent();
+    EXPECT_NEAR(a.velocity.y, vy, float_velocity(steps, 4)) << h;
+    EXPECT_NEAR(a.position.y, y, h / 2 * (std::abs(v1 - v0y) + std::abs(vy - v1)) + 2 * h * h * f) << h;
+    EXPECT_TRUE(bounced) << h;
+    EXPECT_LE(deepest, 5.0 * h) << h;  // the agent is slower than 5 m/s throughout
+  }
 }
 
 TEST(FreeScene, ABodyPressedIntoAWallComesToRestAgainstIt) {
