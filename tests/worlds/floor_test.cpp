@@ -88,7 +88,7 @@ Point agent(const World& world) {
 TEST(Floors, EachPaperWorldsSlopedMapIsItsCanonicalMapOnFloors) {
   // The registry names each paper world's sloped map (compiled in as "slopes/NAME"): the same grid,
   // start and objects as the canonical map, with a floor that is not flat.
-  for (const std::string& name : {"sar", "dst", "rg"}) {
+  for (const std::string name : {"sar", "dst", "rg"}) {
     const std::string_view map = world_definition(name).sloped_map;
     ASSERT_FALSE(map.empty()) << name;
     Layout sloped = parse_map(canonical_map_text(map), std::string(map));
