@@ -37,6 +37,9 @@ TEST(Floors, AFloorLineGivesItsRectangleOnePlane) {
   // Written out and read back, the same layout; a flat map has no floor at all.
   EXPECT_EQ(parse_map(format_map(l), "again"), l);
   EXPECT_TRUE(parse_map(open_map("floor 1 1 height=0\n"), "m.map").floor.empty());
+  // A negative zero height (or rise) is written and read back as zero: the text is stable.
+  const Layout zero = parse_map(open_map("floor 0 0 0 5 height=-0 down=east angle=10\n"), "m.map");
+  EXPECT_EQ(format_map(parse_map(format_map(zero), "again")), format_map(zero));
 }
 
 TEST(Floors, BadFloorLinesAreRefusedWithTheirLine) {

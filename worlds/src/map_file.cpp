@@ -412,13 +412,14 @@ class Parser {
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) {
         const Point p = cell_center(layout_, layout_.cell(r, c));
-        const double at = height + rx * (p.x - origin.x) + ry * (p.y - origin.y);
+        // + 0.0 turns a negative zero into zero, so that a written map reads back to the same text.
+        const double at = height + rx * (p.x - origin.x) + ry * (p.y - origin.y) + 0.0;
         if (!(std::abs(at) <= kMaxFloorHeight))
           fail(line, col,
                fmt::format("the floor of cell {},{} would lie {} m high, beyond +-{}", r, c, at,
                            kMaxFloorHeight));
         layout_.floor[static_cast<std::size_t>(layout_.cell(r, c))] = {
-            .height = at, .rise_x = rx, .rise_y = ry};
+            .height = at, .rise_x = rx + 0.0, .rise_y = ry + 0.0};
       }
     // A floor flat at 0 everywhere is no floor: the layout reads as the flat map it is.
     if (std::all_of(layout_.floor.begin(), layout_.floor.end(), [](const Floor& f) { return f == Floor{}; }))
