@@ -33,69 +33,51 @@ struct ModelGapArgs {
   std::string out;  // empty: stdout
 };
 
-// A named setting of the dynamics (docs/worlds.md, "The model gap", says why each). `apply`
-// returns false where the world has no such setting (no sloped map).
+// A named setting of the dynamics (docs/worlds.md, "The model gap", says why each). A `sloped`
+// setting plays on the world's sloped map and is left out for a world without one.
 struct Setting {
   const char* name;
-  bool (*apply)(WorldOptions&);
+  void (*apply)(WorldOptions&);
+  bool sloped = false;
 };
 
+void force(PhysicsSettings& p) { p.dynamics = Dynamics::kForce; }
+
 constexpr Setting kSettings[] = {
-    {"grid",
-     [](WorldOptions& o) {
-       o.backend = Backend::kGrid;
-       return true;
-     }},
-    {"servo",
-     [](WorldOptions& o) {
-       o.physics.dynamics = Dynamics::kServo;
-       return true;
-     }},
-    {"force",
-     [](WorldOptions& o) {
-       o.physics.dynamics = Dynamics::kForce;
-       return true;
-     }},
+    {"grid", [](WorldOptions& o) { o.backend = Backend::kGrid; }},
+    {"servo", [](WorldOptions& o) { o.physics.dynamics = Dynamics::kServo; }},
+    {"force", [](WorldOptions& o) { force(o.physics); }},
     {"force-noiseless",
      [](WorldOptions& o) {
-       PhysicsSettings& p = o.physics;
-       p.dynamics = Dynamics::kForce;
-       p.force.direction_noise = 0;
-       p.force.magnitude_noise = 0;
-       return true;
+       force(o.physics);
+       o.physics.force.direction_noise = 0;
+       o.physics.force.magnitude_noise = 0;
      }},
     {"force-low-friction",
      [](WorldOptions& o) {
-       PhysicsSettings& p = o.physics;
-       p.dynamics = Dynamics::kForce;
-       p.force.friction = 2;
-       return true;
+       force(o.physics);
+       o.physics.force.friction = 2;
      }},
     {"force-weak-thrust",
      [](WorldOptions& o) {
-       PhysicsSettings& p = o.physics;
-       p.dynamics = Dynamics::kForce;
-       p.force.thrust = 10;
-       return true;
+       force(o.physics);
+       o.physics.force.thrust = 10;
      }},
     {"force-high-noise",
      [](WorldOptions& o) {
-       PhysicsSettings& p = o.physics;
-       p.dynamics = Dynamics::kForce;
-       p.force.direction_noise = 0.3;
-       p.force.magnitude_noise = 0.3;
-       return true;
+       force(o.physics);
+       o.physics.force.direction_noise = 0.3;
+       o.physics.force.magnitude_noise = 0.3;
      }},
     // The world's sloped map: its floors are felt by the force dynamics and ignored by the plan,
     // which is the flat map's.
     {"force-slopes",
      [](WorldOptions& o) {
+       force(o.physics);
        const std::string_view map = world_definition(o.name).sloped_map;
-       if (map.empty()) return false;
-       o.physics.dynamics = Dynamics::kForce;
        o.layout = parse_map(canonical_map_text(map), fmt::format("maps/{}.map", map));
-       return true;
-     }},
+     },
+     true},
 };
 
 std::string setting_names() {
@@ -147,7 +129,8 @@ int execute(const ModelGapArgs& a) {
     for (const Vector& w : prefs) plans.push_back(plan_policy(layout, w, gamma));
     for (const Setting* setting : settings) {
       WorldOptions options = base;
-      if (!setting->apply(options)) continue;
+      if (setting->sloped && world_definition(name).sloped_map.empty()) continue;
+      setting->apply(options);
       const auto world = make_world(options);
       for (std::size_t i = 0; i < prefs.size(); ++i)
         csv += row(name, setting->name, "plan", prefs[i],

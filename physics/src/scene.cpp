@@ -85,6 +85,16 @@ void set_mass(btRigidBody& body, double mass) {
   body.updateInertiaTensor();
 }
 
+// A dynamic body's pose and velocities.
+BodyState state_of(const btRigidBody& body) {
+  const btTransform& t = body.getWorldTransform();
+  const btQuaternion q = t.getRotation();
+  return {.position = from_bt(t.getOrigin()),
+          .orientation = {q.w(), q.x(), q.y(), q.z()},
+          .velocity = from_bt(body.getLinearVelocity()),
+          .angular_velocity = from_bt(body.getAngularVelocity())};
+}
+
 // Puts a dynamic body at rest at `t` with no force and no memory of its motion.
 void rest(btRigidBody& body, const btTransform& t) {
   body.setWorldTransform(t);
@@ -151,8 +161,9 @@ struct Scene::Impl {
     solver_info.m_leastSquaresResidualThreshold = static_cast<btScalar>(kResidual);
     agent->setContactProcessingThreshold(0);
     agent->setFlags(agent->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);  // a sphere has none
+    agent->setFlags(agent->getFlags() | BT_DISABLE_WORLD_GRAVITY);                   // set_drag gives its own
     apply_material(*agent, s.agent_material);
-    agent->setDamping(damping(s.agent_drag), 0);
+    set_drag(*agent, s.agent_drag, false);
     if (s.continuous) {
       agent->setCcdMotionThreshold(static_cast<btScalar>(s.agent_radius / 2));
       agent->setCcdSweptSphereRadius(static_cast<btScalar>(s.agent_radius * 0.9));
@@ -197,6 +208,16 @@ struct Scene::Impl {
     return contacts;
   }
 
+  // Sets a free-scene body's drag rate (1/s): its damping, linear and with `spin` angular too, and
+  // its gravity, which under drag takes the same correction as every constant force (force_scale),
+  // so that a body on a slope also ends each free step at its closed-form velocity (docs/worlds.md).
+  // Bullet keeps gravity as a force (acceleration times mass): call after every change of mass.
+  void set_drag(btRigidBody& body, double drag, bool spin) const {
+    body.setDamping(damping(drag), spin ? damping(drag) : 0);
+    const double scale = force_scale(drag, settings.tick_seconds);
+    body.setGravity(btVector3(0, 0, static_cast<btScalar>(-settings.gravity * scale)));
+  }
+
   // Drops every pair of `body`: its manifolds and their warm-start impulses.
   void forget_pairs(btRigidBody& body) {
     broadphase.getOverlappingPairCache()->cleanProxyFromPairs(body.getBroadphaseHandle(), &dispatcher);
@@ -220,7 +241,7 @@ struct Scene::Impl {
     const BallSettings& b = ball.settings;
     set_mass(*ball.body, b.mass);
     apply_material(*ball.body, b.material);
-    ball.body->setDamping(damping(b.drag), damping(b.drag));
+    set_drag(*ball.body, b.drag, true);
   }
 
   SceneSettings settings;
@@ -324,6 +345,7 @@ int Scene::add_ball(const BallSettings& settings) {
   btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(settings.mass), nullptr,
                                                 ball.shape.get());
   ball.body = std::make_unique<btRigidBody>(info);
+  ball.body->setFlags(ball.body->getFlags() | BT_DISABLE_WORLD_GRAVITY);  // set_drag gives its own
   s.apply_ball_settings(ball);
   ball.body->setUserIndex(kFirstBallIndex - index);
   ball.body->setContactProcessingThreshold(0);
@@ -368,13 +390,7 @@ void Scene::set_ball_force(int index, Vec3 force) {
 }
 
 BodyState Scene::ball(int index) const {
-  const btRigidBody& body = *impl_->balls.at(static_cast<std::size_t>(index)).body;
-  const btTransform& t = body.getWorldTransform();
-  const btQuaternion q = t.getRotation();
-  return {.position = from_bt(t.getOrigin()),
-          .orientation = {q.w(), q.x(), q.y(), q.z()},
-          .velocity = from_bt(body.getLinearVelocity()),
-          .angular_velocity = from_bt(body.getAngularVelocity())};
+  return state_of(*impl_->balls.at(static_cast<std::size_t>(index)).body);
 }
 
 Vec3 Scene::ball_position(int index) const {
@@ -407,19 +423,12 @@ void Scene::set_agent(double mass, const Material& material, double drag) {
   s.settings.agent_drag = drag;
   set_mass(*s.agent, mass);
   apply_material(*s.agent, material);
-  s.agent->setDamping(damping(drag), 0);
+  s.set_drag(*s.agent, drag, false);
 }
 
 Vec3 Scene::agent_position() const { return from_bt(impl_->agent->getWorldTransform().getOrigin()); }
 
-BodyState Scene::agent() const {
-  const btRigidBody& body = *impl_->agent;
-  const btQuaternion q = body.getWorldTransform().getRotation();
-  return {.position = agent_position(),
-          .orientation = {q.w(), q.x(), q.y(), q.z()},
-          .velocity = from_bt(body.getLinearVelocity()),
-          .angular_velocity = from_bt(body.getAngularVelocity())};
-}
+BodyState Scene::agent() const { return state_of(*impl_->agent); }
 
 Vec3 Scene::agent_velocity() const { return from_bt(impl_->agent->getLinearVelocity()); }
 
@@ -427,23 +436,17 @@ Contacts Scene::step() {
   Impl& s = *impl_;
   const double h = s.settings.tick_seconds;
   if (s.settings.free_agent) {
-    // Gravity is a force like the thrust: under drag it takes the same correction, so a body on a
-    // slope also ends each free tick at its closed-form velocity (docs/worlds.md).
+    // The step's forces, with the drag correction that set_drag gave gravity.
     const double agent_scale = force_scale(s.settings.agent_drag, h);
     const Vec3 f = s.agent_force;
-    s.agent->setGravity(btVector3(0, 0, static_cast<btScalar>(-s.settings.gravity * agent_scale)));
     s.agent->applyCentralForce(to_bt({f.x * agent_scale, f.y * agent_scale, f.z * agent_scale}));
     s.agent_force = {};
     for (Ball& ball : s.balls) {
-      if (!ball.present) continue;
+      if (!ball.present || ball.force == Vec3{}) continue;
       const double scale = force_scale(ball.settings.drag, h);
-      ball.body->setGravity(btVector3(0, 0, static_cast<btScalar>(-s.settings.gravity * scale)));
-      if (ball.force != Vec3{}) {
-        ball.body->applyCentralForce(
-            to_bt({ball.force.x * scale, ball.force.y * scale, ball.force.z * scale}));
-        ball.body->activate();
-        ball.force = {};
-      }
+      ball.body->applyCentralForce(to_bt({ball.force.x * scale, ball.force.y * scale, ball.force.z * scale}));
+      ball.body->activate();
+      ball.force = {};
     }
   }
   const auto dt = static_cast<btScalar>(h);

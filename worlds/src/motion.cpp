@@ -382,6 +382,9 @@ Move ForceMotion::move(int action, std::int64_t step, const TickObserver* observ
   const std::uint64_t initial = overlaps(static_cast<double>(step));
   std::uint64_t during = 0, caught = 0;
   bool collided = false;
+  // The poses are read back at each tick's end, and after every step where the next one needs
+  // them: the current where each body is, the pursuers' chase.
+  const bool every_step = f.current_per_depth != 0 || !chase_.empty();
   for (int i = 0; i < steps; ++i) {
     // The water's drag -m k (v - c) is Bullet's damping -m k v plus the force m k c.
     scene_->set_agent_force({fx + drag * current_at(agent_.y), fy, 0});
@@ -398,7 +401,7 @@ Move ForceMotion::move(int action, std::int64_t step, const TickObserver* observ
     collided |= contacts.solid || (contacts.balls & ~pursuer_balls_) != 0;
     caught |= contacts.balls & pursuer_balls_;
     const bool tick_ends = (i + 1) % f.steps_per_tick == 0;
-    read_back(tick_ends && !debris_ball_.empty());
+    if (tick_ends || every_step) read_back(tick_ends && !debris_ball_.empty());
     if (!tick_ends) continue;
     const int tick = (i + 1) / f.steps_per_tick;
     if (tick < ticks) during |= overlaps(static_cast<double>(step) + static_cast<double>(tick) / ticks);
