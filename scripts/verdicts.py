@@ -262,6 +262,12 @@ def phi_name(phi):
     return f"phi-{phi:.2f}"
 
 
+def tied_or(test, tied, worse):
+    """Whether a condition holds against the best (not significantly different), and how, with its Holm p."""
+    ok = not significant(test)
+    return ok, f"{tied if ok else worse} (Holm p {fmt_p(test['p_holm'])})"
+
+
 def best_against_rest(fam, world, conds, column):
     """The condition with the best mean, and its test against every other condition."""
     f = fam.folder
@@ -290,10 +296,8 @@ def sweep_claims(j):
         def result():
             if name == best:
                 return True, f"{paper:g} is the best (loss {means[best]:.3g})"
-            t = tests[name]
-            ok = not significant(t)
-            return ok, (f"best {best[4:]} (loss {means[best]:.3g}); {paper:g} {means[name]:.3g}, "
-                        f"{'tied with it' if ok else 'significantly worse'} (Holm p {fmt_p(t['p_holm'])})")
+            ok, how = tied_or(tests[name], "tied with it", "significantly worse")
+            return ok, f"best {best[4:]} (loss {means[best]:.3g}); {paper:g} {means[name]:.3g}, {how}"
         return result
 
     j.claim("φ: the paper's threshold (0.25 on SAR, 0.15 on DST and RG) has the lowest loss",
@@ -359,10 +363,8 @@ def sweep_claims(j):
                 return None, f"every metric gives the same sum of medians in all {n} runs"
             if target == best:
                 return True, f"{target} best ({means[best]:.4g})"
-            t = tests[target]
-            ok = not significant(t)
-            return ok, (f"best {best} ({means[best]:.4g}); {target} {means[target]:.4g}, "
-                        f"{'tied' if ok else 'significantly lower'} (Holm p {fmt_p(t['p_holm'])})")
+            ok, how = tied_or(tests[target], "tied", "significantly lower")
+            return ok, f"best {best} ({means[best]:.4g}); {target} {means[target]:.4g}, {how}"
         return result
 
     j.claim("Robustness: regret gives the best reward of the five metrics",
