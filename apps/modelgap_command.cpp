@@ -36,8 +36,8 @@ struct ModelGapArgs {
 // A named setting of the dynamics (docs/worlds.md, "The model gap", says why each). A `sloped`
 // setting plays on the world's sloped map and is left out for a world without one.
 struct Setting {
-  const char* name;
-  void (*apply)(WorldOptions&);
+  const char* name = nullptr;
+  void (*apply)(WorldOptions&) = nullptr;
   bool sloped = false;
 };
 

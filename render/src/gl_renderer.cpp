@@ -194,13 +194,13 @@ std::vector<float> ground_mesh(int rows, int cols, const std::vector<Floor>& flo
   };
   // Cell (r, c)'s floor at offset (dx, dy) from its centre.
   auto at = [&](int r, int c, double dx, double dy) {
-    const Floor& f = floor[static_cast<std::size_t>(r * cols + c)];
+    const Floor& f = floor[(static_cast<std::size_t>(r) * cols) + c];
     const double x = c, y = rows - 1 - r;
     return Eigen::Vector3d(x + dx, y + dy, f.height + f.rise_x * dx + f.rise_y * dy);
   };
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) {
-      const Floor& f = floor[static_cast<std::size_t>(r * cols + c)];
+      const Floor& f = floor[(static_cast<std::size_t>(r) * cols) + c];
       quad(at(r, c, -0.5, -0.5), at(r, c, 0.5, -0.5), at(r, c, 0.5, 0.5), at(r, c, -0.5, 0.5),
            Eigen::Vector3d(-f.rise_x, -f.rise_y, 1).normalized());
       if (c + 1 < cols)  // the step to the east neighbour, facing west or east
@@ -230,7 +230,7 @@ std::vector<float> grid_lines(int rows, int cols, const std::vector<Floor>& floo
   }
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) {
-      const Floor& f = floor[static_cast<std::size_t>(r * cols + c)];
+      const Floor& f = floor[(static_cast<std::size_t>(r) * cols) + c];
       const double cx = c, cy = rows - 1 - r;
       auto point = [&](double dx, double dy) {
         v.insert(v.end(), {static_cast<float>(cx + dx), static_cast<float>(cy + dy),
