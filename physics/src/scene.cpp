@@ -1,6 +1,7 @@
 // Bullet implementation of rpb::physics::Scene. This is the only file that includes Bullet.
 #include "rpb/physics/scene.h"
 
+#include <BulletCollision/CollisionDispatch/btSphereBoxCollisionAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <cassert>
@@ -149,6 +150,13 @@ struct Scene::Impl {
       world.addRigidBody(agent.get(), kAgentGroup, kSolidGroup | kSensorGroup);
       return;
     }
+    // Sphere against box in closed form (the closest point of the box) instead of Bullet's
+    // default, the convex (GJK) search: the same rounded-box geometry, a fifth of the free
+    // scene's time (docs/worlds.md, "Speed"). Bullet 3.24 ships it unregistered; the tests check
+    // it at faces and edges (docs/platform.md).
+    dispatcher.registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &sphere_box);
+    box_sphere.m_swapped = true;
+    dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE, &box_sphere);
     // The free scene (docs/worlds.md, "Force dynamics"): these three solver settings make the
     // rebound ratio equal the combined restitution at every speed and step (docs/platform.md).
     world.setGravity(btVector3(0, 0, static_cast<btScalar>(-s.gravity)));
@@ -248,6 +256,8 @@ struct Scene::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher;
   btDbvtBroadphase broadphase;
+  btSphereBoxCollisionAlgorithm::CreateFunc sphere_box;  // the free scene's sphere-box contacts
+  btSphereBoxCollisionAlgorithm::CreateFunc box_sphere;  // and the same, box first
   btSequentialImpulseConstraintSolver solver;
   btSphereShape agent_shape;
   btSphereShape sensor_shape;

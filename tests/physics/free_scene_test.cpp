@@ -125,6 +125,38 @@ TEST(FreeScene, ABounceUnderThrustLeavesTheMotionAlongTheWallAtItsClosedForm) {
   }
 }
 
+TEST(FreeScene, AHitOnABoxsEdgeReboundsAlongTheLineThroughTheEdge) {
+  // A box's vertical edge is where the sphere-box contact turns from one face's normal to the
+  // other's. Aimed at the edge along the diagonal, the agent meets it head on whatever its
+  // penetration when the contact is found: the normal is the diagonal, so the bounce reverses the
+  // velocity times e and adds nothing across it (the frictionless contact's only impulse is along
+  // the normal). Aimed beside the edge, at a face, it meets that face alone: the motion along the
+  // face is kept. Both within the rebound bound, relative to the speed.
+  for (const double h : {1.0 / 16, 1.0 / 32, 1.0 / 64})
+    for (const double speed : {0.3, 1.0, 4.0})
+      for (const double e : {0.0, 0.5, 0.9}) {
+        Scene scene(free_scene(h, 0.0, e));
+        add_flat_floor(scene);
+        scene.add_solid_box({1.5, 1.5, 0.5}, {0.5, 0.5, 0.5}, {.restitution = kWallRebound});
+        const double s = speed / std::sqrt(2.0);
+        scene.place_agent({0, 0, 0.3});  // the edge at (1, 1) lies on the line x = y
+        scene.set_agent_velocity({s, s, 0});
+        for (int i = 0; i < 100000 && scene.agent().velocity.x > 0; ++i) scene.step();
+        const BodyState a = scene.agent();
+        EXPECT_NEAR(a.velocity.x, -e * s, kRebound * speed) << h << " " << speed << " " << e;
+        EXPECT_NEAR(a.velocity.y, -e * s, kRebound * speed) << h << " " << speed << " " << e;
+
+        Scene face(free_scene(h, 0.0, e));
+        add_flat_floor(face);
+        face.add_solid_box({1.5, 1.5, 0.5}, {0.5, 0.5, 0.5}, {.restitution = kWallRebound});
+        face.place_agent({0, 1.2, 0.3});  // moving east at y 1.2: the west face, 0.2 m from the edge
+        face.set_agent_velocity({speed, 0.25 * speed, 0});
+        for (int i = 0; i < 100000 && face.agent().velocity.x > 0; ++i) face.step();
+        EXPECT_NEAR(face.agent().velocity.x, -e * speed, kRebound * speed) << h << " " << speed << " " << e;
+        EXPECT_NEAR(face.agent().velocity.y, 0.25 * speed, kRebound * speed) << h << " " << speed << " " << e;
+      }
+}
+
 TEST(FreeScene, ABodyPressedIntoAWallComesToRestAgainstIt) {
   // 16 N into the wall for 4 s under drag 4 /s: the agent ends at rest against the face, its
   // centre one radius away, within the split impulse's residual penetration (well under 1 mm).
