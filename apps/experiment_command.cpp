@@ -396,7 +396,7 @@ int run_physical(const ExperimentArgs& a) {
       {"scenario", a.scenario_json.empty() ? nlohmann::ordered_json(nullptr)
                                            : nlohmann::ordered_json::parse(a.scenario_json)},
       {"worlds", nlohmann::ordered_json::object()}};
-  std::string csv = "world,algorithm,run,seed,mean_loss,mean_greedy_loss\n";
+  std::string csv = "world,algorithm,run,seed,mean_loss,mean_greedy_loss,mean_gamma_c,mean_gamma_l,bootstraps\n";
   for (std::size_t wi = 0; wi < worlds.size(); ++wi) {
     for (const std::string& algo : physical_algorithms()) {
       RunArgs r;
@@ -428,13 +428,19 @@ int run_physical(const ExperimentArgs& a) {
       if (algo == physical_algorithms().front())
         results["worlds"][worlds[wi]]["physics"] =
             physics_json(checked.config.world.physics, checked.config.world.drift);
+      // Per run: the mean loss and greedy loss over the changes, the mean Γ_c and Γ_l over the
+      // preferences, and how many of the changes the learner bootstrapped at.
+      auto mean = [](const std::vector<double>& v) {
+        double sum = 0;
+        for (const double x : v) sum += x;
+        return sum / static_cast<double>(std::max<std::size_t>(1, v.size()));
+      };
       for (std::size_t i = 0; i < runs.size(); ++i) {
-        double loss = 0, greedy = 0;
-        for (const double l : runs[i].loss) loss += l;
-        for (const double l : runs[i].greedy_loss) greedy += l;
-        const auto n = static_cast<double>(std::max<std::size_t>(1, runs[i].loss.size()));
-        const auto g = static_cast<double>(std::max<std::size_t>(1, runs[i].greedy_loss.size()));
-        csv += fmt::format("{},{},{},{},{},{}\n", worlds[wi], algo, i, runs[i].seed, loss / n, greedy / g);
+        const RunResult& run = runs[i];
+        int bootstraps = 0;
+        for (const int b : run.bootstrapped) bootstraps += b;
+        csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", worlds[wi], algo, i, run.seed, mean(run.loss),
+                           mean(run.greedy_loss), mean(run.gamma_c), mean(run.gamma_l), bootstraps);
       }
     }
   }
