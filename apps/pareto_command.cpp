@@ -41,9 +41,8 @@ std::string policy_csv(const ParetoArgs& a) {
                                  .fixed_start = true,
                                  .state = set.state});
   const WorldSpec& spec = world->spec();
-  if (set.world != spec.name)
-    throw std::invalid_argument(
-        fmt::format("the policy file is for world '{}', not '{}'", excerpt(set.world), spec.name));
+  if (const std::string problem = coverage_world_problem(set, spec); !problem.empty())
+    throw std::invalid_argument(problem);
   std::string csv = fmt::format("{},", fmt::join(spec.objectives, ","));
   for (const auto& o : spec.objectives) csv += fmt::format("w_{},", o);
   csv += "value\n";

@@ -113,9 +113,8 @@ render::EpisodeJob make_job(const Source& source, const RenderArgs& a, const Wor
     job.algorithm = source.algo;
   }
   job.algorithm += source.label;
-  if (set.world != spec.name)
-    throw std::invalid_argument(
-        fmt::format("the policy file is for world '{}', not '{}'", excerpt(set.world), spec.name));
+  if (const std::string problem = coverage_world_problem(set, spec); !problem.empty())
+    throw std::invalid_argument(problem);
   if (set.state != options.state)
     throw std::invalid_argument(fmt::format("the policy was learned with the {} state encoding, not {}",
                                             state_encoding_name(set.state),
@@ -263,7 +262,7 @@ std::function<int()> add_render_command(CLI::App& app) {
       ->check(count_in(16, 8192))
       ->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frame rate (frames per simulated second)")
-      ->check(real_in(0, 240, false))
+      ->check(real_in(render::kMinFps, render::kMaxFps, true))
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Video file: .mp4 (H.264; MJPG .avi fallback) or .avi")
       ->required()

@@ -259,4 +259,13 @@ CoverageSet read_coverage_set(const std::string& path) {
   return decode_coverage_set(bytes, path);
 }
 
+std::string coverage_world_problem(const CoverageSet& set, const WorldSpec& spec) {
+  if (set.world != spec.name)
+    return fmt::format("the policy file is for world '{}', not '{}'", excerpt(set.world), spec.name);
+  if (set.world_version > spec.version)
+    return fmt::format("the policy file was learned in {} version {}, newer than this build's {} (version {})",
+                       spec.name, set.world_version, spec.name, spec.version);
+  return {};
+}
+
 }  // namespace rpb

@@ -82,6 +82,7 @@ open('states.rpbcs', 'wb').write(forge(header(1 << 24, 1), empty))
 open('policies.rpbcs', 'wb').write(forge(header(110, 1000), empty))
 open('memory.rpbcs', 'wb').write(forge(header(1 << 20, 40), empty * 40))
 open('nan.rpbcs', 'wb').write(forge(header(110, 1), struct.pack('<dddI', float('nan'), 1.0, 1.0, 0)))
+open('newer.rpbcs', 'wb').write(forge(header(110, 1).replace('"world_version":1', '"world_version":9'), empty))
 open('version.rpbcs', 'wb').write(forge('{"world":"dst","world_version":1.5,"algorithm":"rpb","states":110,"actions":4,'
                                         '"objectives":2,"policies":[]}'))
 plan = '{"experiments":["phi"],"worlds":["%s"],"backend":"grid","scale":"quick","config":"paper","seed":0,"ticks_per_action":4}\n'

@@ -27,6 +27,7 @@
 #include "rpb/learning/distance.h"
 #include "rpb/learning/q_table.h"
 #include "rpb/worlds/input.h"
+#include "rpb/worlds/world.h"
 
 namespace rpb {
 
@@ -84,5 +85,10 @@ CoverageSet decode_coverage_set(const std::string& bytes, const std::string& sou
 
 /// Reads a coverage-set file. Throws CoverageFileError.
 CoverageSet read_coverage_set(const std::string& path);
+
+/// Why `set` cannot be played in the world `spec` describes, in one line, or empty: it was
+/// learned in another world, or in a newer version of this one than this build defines (an older
+/// version's tables index the same states; docs/algorithms.md, "Coverage-set files").
+std::string coverage_world_problem(const CoverageSet& set, const WorldSpec& spec);
 
 }  // namespace rpb

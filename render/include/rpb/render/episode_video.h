@@ -36,11 +36,17 @@ struct EpisodeJob {
 /// The most render threads a film uses.
 inline constexpr int kMaxRenderThreads = 8;
 
+/// The frame rates a film takes, frames per simulated second (docs/rendering.md, "Timing"): at
+/// the minimum a frame already spans four actions of 0.25 s, and slower rates are refused rather
+/// than written as a video that skips most of what happened.
+inline constexpr double kMinFps = 1;
+inline constexpr double kMaxFps = 240;
+
 /// How to film it.
 struct VideoSettings {
   int width = 640;  ///< The whole video's; a comparison splits it between its panels.
   int height = 480;
-  double fps = 30;
+  double fps = 30;  ///< In [kMinFps, kMaxFps].
   std::string out;            ///< .mp4 (H.264, MJPG/.avi fallback) or .avi.
   std::string frames_dir;     ///< When set, every frame is also written there as a PNG.
   double hold_seconds = 1.5;  ///< How long the last moment of each episode is shown.
