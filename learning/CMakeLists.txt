@@ -6,6 +6,7 @@ add_library(rpb_learning
   src/experiment_records.cpp
   src/json_fields.cpp
   src/learner.cpp
+  src/learner_interface.cpp
   src/offline.cpp
   src/ols.cpp
   src/parallel.cpp

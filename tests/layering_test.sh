@@ -17,6 +17,8 @@ check "OSMesa or OpenCV outside render" $(src_files physics worlds learning apps
 check "OSMesa outside render/src/gl_renderer.cpp" $(src_files render | grep -v 'render/src/gl_renderer.cpp$' | xargs -r grep -lE '#include *[<"]GL/')
 check "OpenCV outside render/src/video.cpp" $(src_files render | grep -v 'render/src/video.cpp$' | xargs -r grep -lE '#include *[<"]opencv2')
 check "learning includes physics or render" $(src_files learning | xargs -r grep -lE '#include *"rpb/(physics|render)/')
+# The algorithms build on learner_interface.h, the factory (learner.h) on them: no loop.
+check "an algorithm includes the learner factory" $(src_files learning | grep -E '/(rfpb|offline|ols|tlo|sql)\.(h|cpp)$' | xargs -r grep -lE '#include *"rpb/learning/learner\.h"')
 check "worlds includes learning or render" $(src_files worlds | xargs -r grep -lE '#include *"rpb/(learning|render)/')
 check "a public header includes a private dependency" $(src_files */include | xargs -r grep -lE '#include *[<"](fmt/|nlohmann/|CLI/)')
 check "a public header includes physics" $(src_files worlds/include learning/include 2>/dev/null | xargs -r grep -lE '#include *"rpb/physics/')

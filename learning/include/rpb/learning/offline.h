@@ -18,7 +18,7 @@
 
 #include <memory>
 
-#include "rpb/learning/learner.h"
+#include "rpb/learning/learner_interface.h"
 
 namespace rpb {
 

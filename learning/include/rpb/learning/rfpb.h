@@ -22,7 +22,7 @@
 
 #include <memory>
 
-#include "rpb/learning/learner.h"
+#include "rpb/learning/learner_interface.h"
 
 namespace rpb {
 
