@@ -1,5 +1,5 @@
 // An error that a subcommand ends with its own exit status (main() prints it as the one error
-// line): `rpb golden check` keeps 1 for "differs" and exits 2 on an error (docs/worlds.md,
+// line): `rpb golden check` keeps 1 for "differs" and exits 2 on an error (docs/scenarios.md,
 // "Golden runs").
 #pragma once
 

@@ -8,7 +8,7 @@
 // episode's hash, return and steps and the top 32 bits of the running hash after every step, so
 // that `check` can say at which step a replay first differs, and the scenario's record (its
 // contents and its map's), from which `check` replays. `check` exits 0 identical, 1 differs, 2 on
-// any error (docs/worlds.md, "Golden runs").
+// any error (docs/scenarios.md, "Golden runs").
 #include "golden_command.h"
 
 #include <fmt/format.h>

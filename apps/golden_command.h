@@ -1,5 +1,5 @@
 // `rpb golden record` and `rpb golden check`: golden runs that pin a scenario's behaviour in a
-// user's own CI (docs/worlds.md, "Golden runs").
+// user's own CI (docs/scenarios.md, "Golden runs").
 #pragma once
 
 #include <CLI/CLI.hpp>

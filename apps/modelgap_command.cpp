@@ -33,7 +33,7 @@ struct ModelGapArgs {
   std::string out;  // empty: stdout
 };
 
-// A named setting of the dynamics (docs/worlds.md, "The model gap", says why each). A `sloped`
+// A named setting of the dynamics (docs/measurements.md, "The model gap", says why each). A `sloped`
 // setting plays on the world's sloped map and is left out for a world without one.
 struct Setting {
   const char* name = nullptr;

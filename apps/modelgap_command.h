@@ -1,5 +1,5 @@
 // The `modelgap` subcommand: the grid model's exact plan, and a policy learned in each dynamics,
-// played in servo and in force dynamics at named parameter settings (docs/worlds.md, "The model
+// played in servo and in force dynamics at named parameter settings (docs/measurements.md, "The model
 // gap"); one CSV row per world, setting, policy and preference.
 #pragma once
 

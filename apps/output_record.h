@@ -1,7 +1,7 @@
 // The record an output file carries beside it: `OUT.json` next to a CSV (`simulate --out`) or a
 // video (`render`), holding what produced it — the command, rpb's version, the world and backend,
 // the seed, the scenario (path and contents, or null) and the physics it ran with
-// (docs/worlds.md, "What outputs record"). The output itself keeps its own format, so that its
+// (docs/scenarios.md, "What outputs record"). The output itself keeps its own format, so that its
 // readers are unchanged.
 #pragma once
 

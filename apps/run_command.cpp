@@ -28,7 +28,7 @@ std::string episodes_csv(const std::vector<RunResult>& runs, const RunConfig& co
   std::string csv = "run,pref_index,episode,steps,terminated,scalarized";
   for (const auto& o : spec.objectives) csv += ",w_" + o;
   for (const auto& o : spec.objectives) csv += "," + o;
-  // The value each drift drew for the episode (docs/worlds.md, "Physical drift"); none without drift.
+  // The value each drift drew for the episode (docs/physics.md, "Physical drift"); none without drift.
   for (const Drift& d : config.world.drift) csv += ",drift_" + drift_name(d);
   csv += "\n";
   for (std::size_t r = 0; r < runs.size(); ++r) {

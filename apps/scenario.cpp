@@ -442,7 +442,7 @@ void refuse_keys_except(const Scenario& scenario, const std::vector<std::string>
 
 namespace {
 
-// The settings only the force dynamics reads, by option and scenario key (docs/worlds.md,
+// The settings only the force dynamics reads, by option and scenario key (docs/physics.md,
 // "Dynamics: servo and force"); rolling debris and pursuit are refused by the world itself.
 const std::vector<std::pair<std::string, std::string>>& force_only_settings() {
   static const std::vector<std::pair<std::string, std::string>> settings = [] {

@@ -1,10 +1,10 @@
 // Scenario files: one JSON file holding what a run's world is (world, map, backend, state
 // encoding, dynamics and its physical parameters, non-stationarity) and its seed, validated with
-// line-precise errors ("FILE:LINE: message"). docs/worlds.md, "Scenario files", lists the keys.
+// line-precise errors ("FILE:LINE: message"). docs/scenarios.md, "Scenario files", lists the keys.
 //
 // A command that takes `--scenario FILE` reads it, then lets every option given on the command
 // line override the file's value; its outputs record the scenario: its contents and the contents of
-// the map it names, with the path only as information (docs/worlds.md, "What outputs record").
+// the map it names, with the path only as information (docs/scenarios.md, "What outputs record").
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -64,7 +64,7 @@ void add_scenario_option(CLI::App& cmd, WorldArgs& args);
 /// args.scenario_record. Then, with or without a scenario, refuses a setting only the force
 /// dynamics reads (thrust, friction, ...) that the command line or the scenario gave while the
 /// dynamics is servo: "--thrust needs --dynamics force" or "FILE:LINE: 'physics.thrust' needs
-/// \"dynamics\": \"force\"" (docs/worlds.md, "Dynamics: servo and force").
+/// \"dynamics\": \"force\"" (docs/physics.md, "Dynamics: servo and force").
 void use_scenario(const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed);
 
 /// What outputs record of a scenario: null without one, else {"path", "contents"} and, where it

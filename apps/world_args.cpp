@@ -52,7 +52,7 @@ WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
                            .still_speed = args.still_speed,
                            .velocity_state = args.velocity_state == "on",
                            .current_per_depth = args.current};
-  // `--drift none` alone clears the drift a scenario gave (docs/worlds.md, "Phenomena and physical drift").
+  // `--drift none` alone clears the drift a scenario gave (docs/physics.md, "Phenomena and physical drift").
   if (!drift_cleared(args))
     for (const std::string& d : args.drift) {
       if (d == "none")
