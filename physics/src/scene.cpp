@@ -152,12 +152,12 @@ struct Scene::Impl {
     }
     // Sphere against box in closed form (the closest point of the box) instead of Bullet's
     // default, the convex (GJK) search: the same rounded-box geometry, a fifth of the free
-    // scene's time (docs/worlds.md, "Speed"). Bullet 3.24 ships it unregistered; the tests check
+    // scene's time (docs/measurements.md, "Speed"). Bullet 3.24 ships it unregistered; the tests check
     // it at faces and edges (docs/platform.md).
     dispatcher.registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, &sphere_box);
     box_sphere.m_swapped = true;
     dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE, &box_sphere);
-    // The free scene (docs/worlds.md, "Force dynamics"): these three solver settings make the
+    // The free scene (docs/physics.md, "Force dynamics"): these three solver settings make the
     // rebound ratio equal the combined restitution at every speed and step (docs/platform.md).
     world.setGravity(btVector3(0, 0, static_cast<btScalar>(-s.gravity)));
     btContactSolverInfo& solver_info = world.getSolverInfo();
@@ -218,7 +218,7 @@ struct Scene::Impl {
 
   // Sets a free-scene body's drag rate (1/s): its damping, linear and with `spin` angular too, and
   // its gravity, which under drag takes the same correction as every constant force (force_scale),
-  // so that a body on a slope also ends each free step at its closed-form velocity (docs/worlds.md).
+  // so that a body on a slope also ends each free step at its closed-form velocity (docs/physics.md).
   // Bullet keeps gravity as a force (acceleration times mass): call after every change of mass.
   void set_drag(btRigidBody& body, double drag, bool spin) const {
     body.setDamping(damping(drag), spin ? damping(drag) : 0);

@@ -52,7 +52,7 @@ DrawList extract_draw_list(const Snapshot& snap) {
                 .ground = colour(world.ground),
                 .grid_lines = colour(world.grid_lines),
                 .floor = snap.floor};
-  // On a floor that is not flat (docs/worlds.md, "Floors and slopes") everything stands on the
+  // On a floor that is not flat (docs/physics.md, "Floors and slopes") everything stands on the
   // floor under its centre, and walls and solids reach down to the lowest floor.
   double lowest = 0.0;
   for (const Floor& f : snap.floor)

@@ -175,7 +175,7 @@ std::vector<float> cone_mesh(int slices) {
   return v;
 }
 
-// The ground: one quad under the grid (z = 0), or with floors (docs/worlds.md, "Floors and
+// The ground: one quad under the grid (z = 0), or with floors (docs/physics.md, "Floors and
 // slopes") each cell's plane and the upright faces of the steps between neighbours.
 std::vector<float> ground_mesh(int rows, int cols, const std::vector<Floor>& floor) {
   if (floor.empty()) {

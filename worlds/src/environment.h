@@ -116,7 +116,7 @@ class Environment final : public World {
     return s;
   }
 
-  // The rules' state with the motion's velocity class (docs/worlds.md, "Force dynamics"); the
+  // The rules' state with the motion's velocity class (docs/physics.md, "Force dynamics"); the
   // rules' state itself where the motion has no velocity classes.
   int with_velocity(int state) const {
     return state * Motion::velocity_classes(options_.physics) + motion_.velocity_class();

@@ -149,7 +149,7 @@ namespace {
 constexpr double kWallDepth = 0.5;
 // The floor's surface: friction 1 and no rolling friction, so that a contact takes the moving
 // body's own (Bullet combines friction f0 f1 and rolling friction r0 f1 + f0 r1); the agent has none
-// (it slides; its drag is its friction, docs/worlds.md), debris have their grip. No rebound.
+// (it slides; its drag is its friction, docs/physics.md), debris have their grip. No rebound.
 constexpr physics::Material kFloor{.friction = 1.0, .rolling_friction = 0.0, .restitution = 0.0};
 // Walls, obstacles and pursuers rebound fully and have no friction, so that a contact's
 // restitution is the moving body's own (Bullet multiplies the two).

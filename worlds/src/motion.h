@@ -9,7 +9,7 @@
 // item_position_at; the new cell is read back from the pose by cell_at. An item counts as touched
 // when the agent overlaps it at the end of the action, or overlaps it during the action without
 // having overlapped it at the start.
-// ForceMotion is the force dynamics (docs/worlds.md, "Force dynamics"): the agent is a free
+// ForceMotion is the force dynamics (docs/physics.md, "Force dynamics"): the agent is a free
 // rigid body in a physics::Scene's free scene (gravity, a floor, the same walls and obstacles as
 // servo, per-body materials); an action is a thrust in the action's direction, with seeded noise
 // in direction and magnitude, applied at every Bullet step of its `ticks_per_action` ticks of
@@ -126,7 +126,7 @@ class ForceMotion {
   /// 0 still, 1 + the action whose direction the velocity is closest to (east, west, north, south).
   int velocity_class() const;
   std::span<const DebrisPose> debris() const { return debris_; }
-  /// The index of item `item` among the pursuers (docs/worlds.md, "Pursuing enemies"), or -1.
+  /// The index of item `item` among the pursuers (docs/physics.md, "Pursuing enemies"), or -1.
   int pursuer_slot(std::size_t item) const { return slot_.empty() ? -1 : slot_[item]; }
   /// Where the pursuers are, by slot.
   std::span<const Point> pursuers() const { return chase_; }

@@ -65,7 +65,7 @@ const WorldDefinition& rg_world() {
       // optimistic learner could settle on it (docs/algorithms.md).
       .default_gamma = 0.95,
       .paper_programme = true,
-      // Pursuing enemies (--pursuit on, docs/worlds.md "Pursuing enemies"): within 2.5 m of its
+      // Pursuing enemies (--pursuit on, docs/physics.md "Pursuing enemies"): within 2.5 m of its
       // post an enemy comes at the agent at half the agent's top speed.
       .pursuit = {.kind = ItemKind::kEnemy, .zone = 2.5, .speed = 2.0},
       .sloped_map = "slopes/rg-hill",

@@ -63,7 +63,7 @@ const WorldDefinition& sar_world() {
       .random_start = true,
       .paper_phi = 0.25,
       .paper_programme = true,
-      // Rolling debris (--debris on, docs/worlds.md "Rolling debris"): one beside the canonical
+      // Rolling debris (--debris on, docs/physics.md "Rolling debris"): one beside the canonical
       // start, in the way west, and two on routes to the victims; heavier than the agent, rolling
       // with half its friction.
       .debris = {{.row = 4, .col = 3, .radius = 0.45, .mass = 2.0, .friction = 2.0},

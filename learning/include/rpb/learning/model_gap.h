@@ -1,5 +1,5 @@
 // Playing a fixed policy in a world and summarising its returns: the measurement behind the
-// model gap (docs/worlds.md, "The model gap"), where the grid model's exact plan and a learned
+// model gap (docs/measurements.md, "The model gap"), where the grid model's exact plan and a learned
 // policy are played in servo and force dynamics.
 //
 // An episode's return is discounted per objective by the given discount, as the planner's value

@@ -1,5 +1,5 @@
 // A Bullet rigid-body scene: one agent among static solids, a floor, sensor volumes and dynamic
-// balls. It serves both dynamics of the physical backend (docs/worlds.md, "The Bullet backend").
+// balls. It serves both dynamics of the physical backend (docs/physics.md, "The Bullet backend").
 //
 // `Scene` owns every Bullet object (through an opaque implementation; Bullet never appears in
 // this header). A tick is one fixed Bullet step of `tick_seconds` (never Bullet's variable-rate
@@ -52,7 +52,7 @@ struct Material {
   bool operator==(const Material&) const = default;
 };
 
-/// Physical constants of a scene; defaults are the ones documented in docs/worlds.md.
+/// Physical constants of a scene; defaults are the ones documented in docs/physics.md.
 struct SceneSettings {
   double tick_seconds = 1.0 / 16.0;  ///< Length of one physics tick, seconds.
   double agent_radius = 0.3;         ///< Radius of the agent sphere, metres.
@@ -161,7 +161,7 @@ class Scene {
 
   /// Free scene: the thrust (newtons) acting on the agent's centre during the next tick only. It
   /// is applied scaled by (1 - e^{-kh}) / (kh) (k the drag, h the tick), so that a tick in free
-  /// flight ends exactly at the closed-form velocity of dv/dt = F/m - k v (docs/worlds.md).
+  /// flight ends exactly at the closed-form velocity of dv/dt = F/m - k v (docs/physics.md).
   void set_agent_force(Vec3 force);
 
   /// Free scene: changes the agent's mass, surface and drag (drift); its motion is kept.

@@ -28,7 +28,7 @@ struct Item {
   bool operator==(const Item&) const = default;
 };
 
-/// A cell's floor (docs/worlds.md, "Floors and slopes"): the plane through `height` at the cell's
+/// A cell's floor (docs/physics.md, "Floors and slopes"): the plane through `height` at the cell's
 /// centre rising by `rise_x` metres per metre east and `rise_y` per metre north. Only the force
 /// dynamics feels it (the agent and the debris slide and roll on it under gravity); the grid model
 /// and the servo controller ignore it.

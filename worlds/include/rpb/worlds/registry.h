@@ -55,12 +55,12 @@ struct WorldDefinition {
   double paper_phi = 0.15;                    ///< The paper's RPB threshold for the world (Euclidean units).
   bool paper_programme = false;               ///< One of the paper's three tasks (`--world all`).
   std::vector<std::vector<double>> schedule;  ///< The default preference schedule (`--prefs paper`).
-  /// Its rolling debris, rolled by the force dynamics with `--debris on` (docs/worlds.md).
+  /// Its rolling debris, rolled by the force dynamics with `--debris on` (docs/physics.md, "Rolling debris").
   std::vector<Debris> debris;
   /// Its pursuing items, let loose by the force dynamics with `--pursuit on` (zone 0: none).
   Pursuit pursuit;
   /// Its canonical sloped map (maps/slopes/NAME.map, compiled in as "slopes/NAME"), the same
-  /// grid and objects as its canonical map on floors of their own (docs/worlds.md, "Floors and
+  /// grid and objects as its canonical map on floors of their own (docs/physics.md, "Floors and
   /// slopes"); empty: none.
   std::string_view sloped_map;
   /// Builds a world on a backend from a checked layout.

@@ -23,7 +23,7 @@ namespace rpb {
 struct Move {
   int from = 0;               ///< Cell at the start of the action.
   int cell = 0;               ///< Cell at the end of the action.
-  std::uint64_t touched = 0;  ///< Bit i set when item i was touched (see docs/worlds.md).
+  std::uint64_t touched = 0;  ///< Bit i set when item i was touched (docs/physics.md, "The Bullet backend").
   /// Force dynamics: the agent moves freely, and a move is blocked when it hit a wall, an
   /// obstacle or rolling debris (`collided`); otherwise a move is blocked when it ends in the
   /// cell it began in.

@@ -147,7 +147,7 @@ class World {
   virtual void prefetch() const {}
   /// Where the exact planner (rpb/worlds/planning_model.h) would place the episode now: the cell
   /// of the agent's pose and the planning state index of the rules' episode state. For playing a
-  /// planned policy in any dynamics (the model gap, docs/worlds.md).
+  /// planned policy in any dynamics (the model gap, docs/measurements.md).
   virtual PlanPosition plan_position() const = 0;
   /// The physical parameters in force in the current episode: the world's own, as drift
   /// (WorldOptions::drift) last drew them.
@@ -160,7 +160,7 @@ enum class Backend : std::uint8_t {
   kBullet,  ///< Physical model: a rigid body driven through a Bullet scene.
 };
 
-/// How an action moves the agent on the Bullet backend (docs/worlds.md, "Dynamics").
+/// How an action moves the agent on the Bullet backend (docs/physics.md, "Dynamics: servo and force").
 enum class Dynamics : std::uint8_t {
   kServo,  ///< Servoed to the neighbouring cell's centre within the action: the paper's MOMDPs.
   kForce,  ///< A bounded thrust for the action's duration; momentum, friction and bounces.
@@ -172,7 +172,7 @@ std::optional<Dynamics> parse_dynamics(std::string_view name);
 /// The name of a dynamics.
 std::string_view dynamics_name(Dynamics dynamics);
 
-/// A rolling debris body of the force dynamics (docs/worlds.md, "Rolling debris"): a Bullet ball
+/// A rolling debris body of the force dynamics (docs/physics.md, "Rolling debris"): a Bullet ball
 /// that lies at rest at the centre of its cell when each episode begins, that the agent pushes,
 /// that rolls on the floor by its grip, slows by its drag, bounces off walls, obstacles and other
 /// debris, and that blocks the space it lies in.
@@ -188,7 +188,7 @@ struct Debris {
   bool operator==(const Debris&) const = default;
 };
 
-/// Items that pursue the agent inside their zone, in the force dynamics (docs/worlds.md,
+/// Items that pursue the agent inside their zone, in the force dynamics (docs/physics.md,
 /// "Pursuing enemies"): each is a Bullet ball of the sensor radius; while the agent's centre is
 /// within `zone` of the item's post (where its patrol or its cell puts it), a controller drives
 /// it straight towards the agent's centre at `speed` (the agent's body stops it at its surface:
@@ -201,7 +201,7 @@ struct Pursuit {
   bool operator==(const Pursuit&) const = default;
 };
 
-/// The force dynamics' parameters (docs/worlds.md, "Force dynamics", gives each default's reason).
+/// The force dynamics' parameters (docs/physics.md, "Force dynamics", gives each default's reason).
 struct ForceSettings {
   double thrust = 16.0;  ///< Thrust of an action, newtons (16 N on 1 kg: 1 cell per action at full speed).
   double friction =
@@ -221,14 +221,14 @@ struct ForceSettings {
   /// Pursuing items (none by default; WorldOptions::pursuit takes the world's own).
   Pursuit pursuit;
   /// Bullet steps per tick: the internal step is action_seconds / (ticks_per_action *
-  /// steps_per_tick), 1/32 s by default (docs/worlds.md gives its measured errors).
+  /// steps_per_tick), 1/32 s by default (docs/measurements.md, "Accuracy", gives its measured errors).
   int steps_per_tick = 2;
   double gravity =
       9.81;  ///< Downward acceleration, m/s^2: holds bodies on the floor, pulls them down slopes.
   bool continuous = false;  ///< Continuous collision detection for the agent.
 };
 
-/// Physical parameters of the Bullet backend (docs/worlds.md explains each choice).
+/// Physical parameters of the Bullet backend (docs/physics.md explains each choice).
 struct PhysicsSettings {
   int ticks_per_action = 4;              ///< Fixed physics ticks per action.
   double action_seconds = 0.25;          ///< Simulated duration of one action, seconds.
@@ -261,7 +261,7 @@ struct Relocation {
   double fraction = 0.25;  ///< Fraction of the objects that move (at least one).
 };
 
-/// A physical parameter that drift changes (docs/worlds.md, "Physical drift").
+/// A physical parameter that drift changes (docs/physics.md, "Physical drift").
 enum class DriftParameter : std::uint8_t {
   kFriction,     ///< ForceSettings::friction, 1/s.
   kThrust,       ///< ForceSettings::thrust, newtons.
