@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figures of the model gap: the grid model's exact plan and the learned policies, per setting.
 
-Reads the CSV of `rpb modelgap` (docs/worlds.md, "The model gap": one row per world, setting,
+Reads the CSV of `rpb modelgap` (docs/measurements.md, "The model gap": one row per world, setting,
 policy and preference, with the mean w·R over the episodes, its standard error and the planner's
 value `planned`) and writes DIR/modelgap_WORLD.png per world, in the CSV's order of worlds: one
 panel per preference (three to a row, at most; each panel 4 × 3.2 inches at 100 dpi, so a world

@@ -52,7 +52,7 @@ def world_args_and_seed(world: str | None = None, scenario=None, **options):
     ``dynamics`` ("servo" or "force"), ``action_seconds``, ``mass``, ``thrust``, ``friction``,
     ``restitution``, ``direction_noise``, ``magnitude_noise``, ``still_speed``, ``current``,
     ``velocity_state``, ``debris`` and ``pursuit`` ("on" or "off", or True or False) and ``drift``
-    (a list of "PARAMETER=LOW:HIGH,every=N"). ``scenario`` is a scenario file (docs/worlds.md,
+    (a list of "PARAMETER=LOW:HIGH,every=N"). ``scenario`` is a scenario file (docs/scenarios.md,
     "Scenario files"): its values first, then ``world`` and every option given here over them, as
     the command line's options override the file.
     """

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The figure scripts of the physical-drift comparison and of the model gap (docs/RESULTS.md, "Under
-# drifting physics"; docs/worlds.md, "The model gap") on small hand-made CSVs. The images must be
+# drifting physics"; docs/measurements.md, "The model gap") on small hand-made CSVs. The images must be
 # PNGs that decode, drawn (not one colour), and of the size their panels make: physical_stats.py
 # draws two 550 × 400 pixel panels per world (two worlds: 1100 × 800); modelgap_figures.py one
 # 400 × 320 panel per preference, three to a row (four preferences: 3 × 2 panels, 1200 × 640; one

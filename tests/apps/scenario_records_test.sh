@@ -4,7 +4,7 @@
 # check replays from the stored contents from any folder; an experiment resumes with the same
 # contents named from elsewhere and refuses changed contents. Golden check exits 0 identical,
 # 1 differs, 2 on an error, and verifies every stored hash. Force-only settings given under servo
-# are refused; defaults nobody gave are not. (docs/worlds.md, "Scenario files", "Golden runs".)
+# are refused; defaults nobody gave are not. (docs/scenarios.md, "Scenario files", "Golden runs".)
 # Usage: scenario_records_test.sh PATH_TO_RPB
 set -u
 rpb=$(realpath "$1")

@@ -51,7 +51,7 @@ TEST(ModelGap, ThePlanPlayedInServoReturnsThePublishedTreasures) {
 TEST(ModelGap, ThePlanPlayedInTheGridModelMeetsItsValueWithinSamplingErrorWhereTheWorldIsRandom) {
   // Search and Rescue's victims die at random times: the plan's value is an expectation over
   // them. (On the Bullet backend its patrolling fires glide between cells and touch the agent in
-  // passing, docs/worlds.md, "Agreement of the backends": that is part of the measured gap.)
+  // passing, docs/measurements.md, "Agreement of the backends": that is part of the measured gap.)
   const WorldOptions sar{.name = "sar", .backend = Backend::kGrid, .fixed_start = true};
   const auto world = make_world(sar);
   const Vector w{{0.66, 0.34}};

@@ -1,4 +1,4 @@
-// The free scene of the force dynamics against closed forms (docs/worlds.md, "Accuracy"): free
+// The free scene of the force dynamics against closed forms (docs/measurements.md, "Accuracy"): free
 // flight under thrust and drag, the rebound ratio, a ball rolling down a slope, momentum in a
 // collision of balls, a body pressed into a wall, and bit-identical replay. Each tolerance is
 // derived from the step h: Bullet's integrator is semi-implicit Euler in single precision.

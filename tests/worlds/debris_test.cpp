@@ -1,4 +1,4 @@
-// Rolling debris in the force dynamics (docs/worlds.md, "Rolling debris"): a debris body lying at
+// Rolling debris in the force dynamics (docs/physics.md, "Rolling debris"): a debris body lying at
 // a cell's centre blocks that cell (the agent's centre never reads as it, and touching it is a
 // blocked move), the agent pushes it out and can then enter, each episode lays it back at its
 // cell, the learner's state does not hold it, it needs the force dynamics, and a seed replays it
@@ -21,7 +21,7 @@ namespace {
 // 0.45) = 0.7348 m, still more than half a cell's diagonal (0.7071 m).
 const double kTouching = 2 * std::sqrt(0.3 * 0.45);
 // Bullet finds a contact once the bodies overlap (no speculative contacts, so that rebounds are
-// exact: docs/worlds.md), so a body arriving at speed v sinks up to v h into another within the
+// exact: docs/physics.md), so a body arriving at speed v sinks up to v h into another within the
 // step before the split impulse pushes it out: at most the agent's terminal speed, 4 m/s, times
 // the step, 1/32 s.
 constexpr double kSkinTolerance = 4.0 / 32;  // metres

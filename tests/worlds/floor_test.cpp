@@ -1,4 +1,4 @@
-// Floors and slopes (docs/worlds.md, "Floors and slopes"): map files give cells a plane of floor,
+// Floors and slopes (docs/physics.md, "Floors and slopes"): map files give cells a plane of floor,
 // the force dynamics' bodies slide and roll on it under gravity against the closed form, a thrust
 // carries farther downhill, and the grid model ignores the floor.
 #include <gtest/gtest.h>
@@ -106,7 +106,7 @@ TEST(Floors, AnIdleAgentSlidesDownASlopeAtGSinThetaCosThetaAcross) {
   // the grid at g sin(theta) cos(theta). Semi-implicit Euler gives the velocity exactly at each
   // step (constant acceleration) and leads the distance a t^2 / 2 by a h t / 2; the agent starts
   // touching the plane without overlapping it, so its first step falls freely: up to g h sin(theta)
-  // cos(theta) more speed, times t more distance (docs/worlds.md, "Accuracy").
+  // cos(theta) more speed, times t more distance (docs/measurements.md, "Accuracy").
   for (const double degrees : {3.0, 10.0}) {
     const double theta = degrees * kPi / 180, a = kG * std::sin(theta) * std::cos(theta);
     const auto world = make_world(

@@ -18,7 +18,7 @@ constexpr double kFloat = 1e-5;  // metres
 // The force dynamics' Bullet step, seconds (action_seconds / (ticks_per_action * steps_per_tick)).
 constexpr double kStep = 0.25 / (4 * 2);
 // Bullet's semi-implicit Euler ends each step at the closed-form velocity (the drag correction,
-// docs/worlds.md) and moves h v(t_n) per step: the position lags the closed form's integral by at
+// docs/physics.md) and moves h v(t_n) per step: the position lags the closed form's integral by at
 // most (h / 2) |v(t) - v(0)| (the trapezoid rule's error, the velocity being monotone here).
 double lag(double dv) { return kStep / 2 * std::abs(dv) + kFloat; }
 

@@ -1,4 +1,4 @@
-// Pursuing enemies in the force dynamics (docs/worlds.md, "Pursuing enemies"): outside its zone
+// Pursuing enemies in the force dynamics (docs/physics.md, "Pursuing enemies"): outside its zone
 // an enemy keeps to its post; inside, it comes straight at a still agent at its speed and touches
 // it at the hand-computed time t = (d - r) / s; it needs the force dynamics and a world that has
 // pursuers; a seed replays it bit for bit.

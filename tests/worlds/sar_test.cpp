@@ -129,7 +129,7 @@ TEST_P(SearchAndRescue, RescuingEveryVictimEndsTheEpisode) {
 }
 
 // The grid backend keeps short patrol cycles as a table and computes long ones at each move
-// (docs/worlds.md, "Speed"): both must put the fire where its path and period say. A fire on the
+// (docs/measurements.md, "Speed"): both must put the fire where its path and period say. A fire on the
 // top row patrols from column 1 one cell every `period` actions, back and forth; the agent steps
 // east to column `wait` and then bumps north, staying there, while the steps at which the fire is
 // in that column are listed by hand. Waiting at the path's far end (seen once per cycle) catches a
