@@ -75,8 +75,12 @@ set(RPB_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/rpb)
 add_subdirectory(physics)
 add_subdirectory(worlds)
 add_subdirectory(learning)
+add_subdirectory(runs)
 if(RPB_FUZZ)
+  # The command line's validators, which a fuzzer checks, are a library of apps/ (its only target
+  # under RPB_FUZZ).
   find_package(CLI11 REQUIRED)
+  add_subdirectory(apps)
   add_subdirectory(fuzz)
   return()
 endif()

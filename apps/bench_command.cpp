@@ -11,7 +11,7 @@
 #include "rpb/learning/sql.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
-#include "scenario.h"
+#include "scenario_options.h"
 
 namespace rpb::app {
 namespace {

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "command_limits.h"
-#include "world_args.h"
+#include "rpb/runs/limits.h"
+#include "rpb/runs/world_args.h"
 
 namespace rpb::app {
 

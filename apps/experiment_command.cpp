@@ -20,11 +20,11 @@
 #include "output.h"
 #include "rpb/learning/experiment_records.h"
 #include "rpb/learning/parallel.h"
+#include "rpb/runs/run_config.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"
-#include "run_config.h"
-#include "scenario.h"
+#include "scenario_options.h"
 
 namespace rpb::app {
 namespace {
@@ -396,7 +396,8 @@ int run_physical(const ExperimentArgs& a) {
       {"scenario", a.scenario_json.empty() ? nlohmann::ordered_json(nullptr)
                                            : nlohmann::ordered_json::parse(a.scenario_json)},
       {"worlds", nlohmann::ordered_json::object()}};
-  std::string csv = "world,algorithm,run,seed,mean_loss,mean_greedy_loss,mean_gamma_c,mean_gamma_l,bootstraps\n";
+  std::string csv =
+      "world,algorithm,run,seed,mean_loss,mean_greedy_loss,mean_gamma_c,mean_gamma_l,bootstraps\n";
   for (std::size_t wi = 0; wi < worlds.size(); ++wi) {
     for (const std::string& algo : physical_algorithms()) {
       RunArgs r;

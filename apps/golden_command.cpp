@@ -32,7 +32,7 @@
 #include "rpb/worlds/checksum.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/rng.h"
-#include "scenario.h"
+#include "scenario_options.h"
 
 namespace rpb::app {
 namespace {

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "world_args.h"
+#include "rpb/runs/world_args.h"
 
 namespace rpb::app {
 

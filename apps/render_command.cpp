@@ -19,7 +19,7 @@
 #include "rpb/render/episode_video.h"
 #include "rpb/render/video.h"
 #include "rpb/worlds/input.h"
-#include "scenario.h"
+#include "scenario_options.h"
 
 namespace rpb::app {
 namespace {

@@ -14,9 +14,9 @@
 #include "rpb/learning/configuration.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
+#include "rpb/runs/run_config.h"
 #include "rpb/worlds/input.h"
-#include "run_config.h"
-#include "scenario.h"
+#include "scenario_options.h"
 
 namespace rpb::app {
 namespace {

@@ -12,7 +12,7 @@
 #include "output_record.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
-#include "scenario.h"
+#include "scenario_options.h"
 
 namespace rpb::app {
 namespace {

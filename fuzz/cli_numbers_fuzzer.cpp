@@ -47,11 +47,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check_option<int>(value, app::kPositiveCount, 1, 2147483647);
       break;
     case 2:
-      check_option<int>(value, app::count_in(1, app::kMaxRuns), 1, app::kMaxRuns);
+      check_option<int>(value, app::count_in(1, kMaxRuns), 1, kMaxRuns);
       break;
     case 3:
-      check_option<std::int64_t>(value, app::count_in(0, app::kMaxSimulateEpisodes), 0,
-                                 app::kMaxSimulateEpisodes);
+      check_option<std::int64_t>(value, app::count_in(0, kMaxSimulateEpisodes), 0, kMaxSimulateEpisodes);
       break;
     case 4:
       check_option<double>(value, app::kPositiveReal, 0x1p-1074, 1.7976931348623157e308);
@@ -63,11 +62,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check_option<double>(value, app::kUnitInterval, 0, 1);
       break;
     case 7:
-      check_option<double>(value, app::real_in(0, app::kMaxBenchSeconds, false), 0x1p-1074,
-                           app::kMaxBenchSeconds);
+      check_option<double>(value, app::real_in(0, kMaxBenchSeconds, false), 0x1p-1074, kMaxBenchSeconds);
       break;
     default:
-      check_option<int>(value, app::count_in(2, app::kMaxRfpbRegions), 2, app::kMaxRfpbRegions);
+      check_option<int>(value, app::count_in(2, kMaxRfpbRegions), 2, kMaxRfpbRegions);
       break;
   }
   return 0;

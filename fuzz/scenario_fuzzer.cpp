@@ -5,20 +5,20 @@
 #include <string>
 
 #include "fuzz_check.h"
+#include "rpb/runs/scenario.h"
 #include "rpb/worlds/input.h"
-#include "scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rpb;
-  if (size > app::kMaxScenarioBytes) return 0;
+  if (size > kMaxScenarioBytes) return 0;
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const app::Scenario s = app::parse_scenario(text, "s.json");
+    const Scenario s = parse_scenario(text, "s.json");
     fuzz::check(s.contents.is_object(), "a scenario that is not an object was accepted");
-    app::WorldArgs args = s.world;
+    WorldArgs args = s.world;
     args.map.clear();  // never read files named by fuzzed input
     try {
-      (void)app::world_options(args);
+      (void)world_options(args);
     } catch (const std::invalid_argument& e) {
       fuzz::check_one_line(e.what());
     }

@@ -4,14 +4,11 @@
 # it from there); `cmake --install build --component python` installs it into the interpreter's
 # site-packages (RPB_PYTHON_INSTALL_DIR), where `import rpb` works from any folder. The component
 # is left out of a plain `cmake --install`, which installs under the prefix only.
-# The scenario reader lives in the executable's sources (it needs CLI11, which the options
-# library does not take): compiled in, as the scenario fuzzer does.
-pybind11_add_module(rpb_python MODULE src/module.cpp src/world_binding.cpp src/learning_binding.cpp
-                    ${PROJECT_SOURCE_DIR}/apps/scenario.cpp)
+pybind11_add_module(rpb_python MODULE src/module.cpp src/world_binding.cpp src/learning_binding.cpp)
 set(RPB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/rpb)
 set_target_properties(rpb_python PROPERTIES OUTPUT_NAME _rpb LIBRARY_OUTPUT_DIRECTORY ${RPB_PYTHON_PACKAGE_DIR})
 target_compile_definitions(rpb_python PRIVATE RPB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rpb_python PRIVATE rpb_app_options rpb::render rpb::learning rpb::worlds CLI11::CLI11 fmt::fmt)
+target_link_libraries(rpb_python PRIVATE rpb::runs rpb::render rpb::learning rpb::worlds fmt::fmt)
 
 file(GLOB RPB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rpb/*.py)
 set(copied)

@@ -95,14 +95,17 @@ add_test(NAME verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/verdicts_te
 add_test(NAME result_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh ${PROJECT_SOURCE_DIR})
 
 # The installed package from projects of their own (tests/consumer/): each test installs this
-# build into a temporary prefix and builds and runs a consumer against it. The worlds consumer
-# must not look for OSMesa or OpenCV; the render consumer opens OSMesa.
+# build into a temporary prefix and builds and runs a consumer against it. The worlds and runs
+# consumers must not look for OSMesa or OpenCV; the render consumer opens OSMesa.
 if(RPB_INSTALL)
   set(RPB_CONSUMER_ARGS "cmake=${CMAKE_COMMAND}" "generator=${CMAKE_GENERATOR}" "make=${CMAKE_MAKE_PROGRAM}"
                         "cxx=${CMAKE_CXX_COMPILER}" "config=$<CONFIG>")
   add_test(NAME consumer_worlds
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/consumer/worlds dst_step ${RPB_CONSUMER_ARGS} "absent=osmesa|opencv")
+  add_test(NAME consumer_runs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/consumer/runs scenario_step ${RPB_CONSUMER_ARGS} "absent=osmesa|opencv")
   add_test(NAME consumer_render
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/consumer/render dst_frame ${RPB_CONSUMER_ARGS})

@@ -19,8 +19,8 @@
 #include "rpb/learning/planning.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
-#include "run_config.h"
-#include "world_args.h"
+#include "rpb/runs/run_config.h"
+#include "rpb/runs/world_args.h"
 
 namespace py = pybind11;
 
@@ -151,8 +151,8 @@ py::dict summary(const std::vector<RunResult>& runs, const RunConfig& config, co
   return out;
 }
 
-py::dict run(const app::RunArgs& args) {
-  const auto [config, spec] = app::checked_run_config(args);
+py::dict run(const RunArgs& args) {
+  const auto [config, spec] = checked_run_config(args);
   const int jobs =
       args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::atomic<bool> stop{false};
@@ -202,7 +202,6 @@ struct Policy {
 }  // namespace
 
 void bind_learning(py::module_& m) {
-  using app::RunArgs;
   py::class_<RunArgs>(m, "RunArgs", "A run set's arguments, as `rpb run` takes them")
       .def(py::init<>())
       .def_readwrite("world", &RunArgs::world)
@@ -286,9 +285,9 @@ void bind_learning(py::module_& m) {
 
   m.def(
       "plan",
-      [](const app::WorldArgs& args, const std::vector<double>& w, double gamma) {
+      [](const WorldArgs& args, const std::vector<double>& w, double gamma) {
         check_gamma(gamma);
-        const auto world = make_world(app::world_options(args));
+        const auto world = make_world(world_options(args));
         const Vector v = preference(w, static_cast<int>(world->spec().objectives.size()));
         Plan p;
         {

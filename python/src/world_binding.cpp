@@ -21,12 +21,12 @@
 #include "rpb/render/camera.h"
 #include "rpb/render/draw_list.h"
 #include "rpb/render/renderer.h"
+#include "rpb/runs/scenario.h"
+#include "rpb/runs/world_args.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/registry.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
-#include "scenario.h"
-#include "world_args.h"
 
 namespace py = pybind11;
 
@@ -60,8 +60,7 @@ std::int64_t action_index(py::handle action) {
 // One world as a Gymnasium environment sees it.
 class PyWorld {
  public:
-  explicit PyWorld(const app::WorldArgs& args)
-      : options_(app::world_options(args)), world_(make_world(options_)) {}
+  explicit PyWorld(const WorldArgs& args) : options_(world_options(args)), world_(make_world(options_)) {}
 
   const WorldSpec& spec() const { return world_->spec(); }
   const WorldOptions& options() const { return options_; }
@@ -154,8 +153,7 @@ std::span<T> span_of(py::array_t<T, py::array::c_style>& a, std::size_t size, co
 // A batch of worlds writing into arrays the caller allocated once.
 class PyBatch {
  public:
-  PyBatch(const app::WorldArgs& args, int count, int threads)
-      : batch_(app::world_options(args), count, threads) {}
+  PyBatch(const WorldArgs& args, int count, int threads) : batch_(world_options(args), count, threads) {}
 
   const WorldBatch& batch() const { return batch_; }
   const WorldSpec& spec() const { return batch_.spec(); }
@@ -227,7 +225,6 @@ void bind_spec(py::class_<T>& c) {
 }  // namespace
 
 void bind_worlds(py::module_& m) {
-  using app::WorldArgs;
   py::class_<WorldArgs>(m, "WorldArgs", "A world's options, as the command line's world options take them")
       .def(py::init<>())
       .def_readwrite("world", &WorldArgs::world)
@@ -272,9 +269,9 @@ void bind_worlds(py::module_& m) {
   m.def(
       "read_scenario",
       [](const std::string& path) {
-        app::Scenario s = app::read_scenario(path);
+        Scenario s = read_scenario(path);
         s.world.scenario = path;
-        s.world.scenario_record = app::scenario_record(s);
+        s.world.scenario_record = scenario_record(s);
         return py::make_tuple(s.world, s.seed ? py::object(py::int_(*s.seed)) : py::object(py::none()));
       },
       py::arg("path"), "A scenario file's world arguments and seed (None without one); ValueError FILE:LINE");

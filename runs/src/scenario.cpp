@@ -1,4 +1,4 @@
-#include "scenario.h"
+#include "rpb/runs/scenario.h"
 
 #include <fmt/format.h>
 
@@ -10,12 +10,12 @@
 #include <optional>
 #include <set>
 
-#include "command_limits.h"
+#include "rpb/runs/limits.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"
 
-namespace rpb::app {
+namespace rpb {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -411,12 +411,8 @@ std::string scenario_difference(const Json& recorded, const Json& wanted) {
   return {};
 }
 
-void apply_scenario(const Scenario& scenario, const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed) {
-  // An option the command does not have (golden record takes the scenario alone) is not given.
-  const auto given = [&](const std::string& option) {
-    const CLI::Option* o = cmd.get_option_no_throw(option);
-    return o != nullptr && o->count() > 0;
-  };
+void apply_scenario(const Scenario& scenario, const OptionGiven& given, WorldArgs& args,
+                    std::uint64_t* seed) {
   for (const std::string& option : scenario.options)
     if (!given(option)) copies().at(option)(args, scenario.world);
   if (seed && scenario.seed && !given("--seed")) *seed = *scenario.seed;
@@ -455,14 +451,11 @@ const std::vector<std::pair<std::string, std::string>>& force_only_settings() {
   return settings;
 }
 
-// Refuses a force-only setting that the command line or the scenario gave under servo: a
-// default nobody gave is never refused.
-void refuse_force_settings_under_servo(const CLI::App& cmd, const WorldArgs& args, const Scenario* scenario) {
+}  // namespace
+
+void refuse_force_only_under_servo(const OptionGiven& given, const WorldArgs& args,
+                                   const Scenario* scenario) {
   if (args.dynamics != "servo") return;
-  const auto given = [&](const std::string& option) {
-    const CLI::Option* o = cmd.get_option_no_throw(option);
-    return o != nullptr && o->count() > 0;
-  };
   for (const auto& [option, key] : force_only_settings())
     if (given(option) && !(option == "--drift" && drift_cleared(args)))
       throw InputError(fmt::format("{} needs --dynamics force (servo does not read it)", option));
@@ -477,25 +470,15 @@ void refuse_force_settings_under_servo(const CLI::App& cmd, const WorldArgs& arg
   }
 }
 
-}  // namespace
-
-void use_scenario(const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed) {
+void use_scenario(const OptionGiven& given, WorldArgs& args, std::uint64_t* seed) {
   if (args.scenario.empty()) {
-    refuse_force_settings_under_servo(cmd, args, nullptr);
+    refuse_force_only_under_servo(given, args, nullptr);
     return;
   }
   const Scenario s = read_scenario(args.scenario);
-  apply_scenario(s, cmd, args, seed);
-  refuse_force_settings_under_servo(cmd, args, &s);
+  apply_scenario(s, given, args, seed);
+  refuse_force_only_under_servo(given, args, &s);
   args.scenario_record = scenario_record(s);
-}
-
-void add_scenario_option(CLI::App& cmd, WorldArgs& args) {
-  cmd.add_option("--scenario", args.scenario,
-                 "A scenario file (JSON: world, map, dynamics, physics, non-stationarity, seed); "
-                 "options given here override it")
-      ->check(CLI::Validator(
-          [](std::string& s) -> std::string { return s.empty() ? "must not be empty" : ""; }, "FILE"));
 }
 
 nlohmann::ordered_json scenario_record(const std::optional<Scenario>& scenario) {
@@ -506,4 +489,4 @@ nlohmann::ordered_json scenario_record(const std::optional<Scenario>& scenario) 
   return record;
 }
 
-}  // namespace rpb::app
+}  // namespace rpb

@@ -1,16 +1,16 @@
-#include "run_config.h"
+#include "rpb/runs/run_config.h"
 
 #include <fmt/format.h>
 
 #include <cstdint>
 #include <stdexcept>
 
-#include "command_limits.h"
 #include "rpb/learning/configuration.h"
 #include "rpb/learning/preferences.h"
+#include "rpb/runs/limits.h"
 #include "rpb/worlds/input.h"
 
-namespace rpb::app {
+namespace rpb {
 
 CheckedRun checked_run_config(const RunArgs& a) {
   const auto preset = parse_preset(a.config);
@@ -80,4 +80,4 @@ CheckedRun checked_run_config(const RunArgs& a) {
   return {std::move(config), spec};
 }
 
-}  // namespace rpb::app
+}  // namespace rpb

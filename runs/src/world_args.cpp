@@ -1,16 +1,16 @@
-#include "world_args.h"
+#include "rpb/runs/world_args.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "command_limits.h"
+#include "rpb/runs/limits.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/parse.h"
 
-namespace rpb::app {
+namespace rpb {
 
 WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
   WorldOptions options{.name = args.world,
@@ -182,4 +182,4 @@ nlohmann::ordered_json physics_json(const PhysicsSettings& p, const std::vector<
   return j;
 }
 
-}  // namespace rpb::app
+}  // namespace rpb

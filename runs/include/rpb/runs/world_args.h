@@ -11,7 +11,7 @@
 #include "rpb/worlds/registry.h"
 #include "rpb/worlds/world.h"
 
-namespace rpb::app {
+namespace rpb {
 
 /// Options every world-running subcommand shares.
 struct WorldArgs {
@@ -66,4 +66,4 @@ std::string drift_name(const Drift& drift);
 /// dynamics' parameters (with units in their names) where it is the force dynamics.
 nlohmann::ordered_json physics_json(const PhysicsSettings& physics, const std::vector<Drift>& drift = {});
 
-}  // namespace rpb::app
+}  // namespace rpb

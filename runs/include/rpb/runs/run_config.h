@@ -7,9 +7,9 @@
 
 #include "rpb/learning/protocol.h"
 #include "rpb/learning/sql.h"
-#include "world_args.h"
+#include "rpb/runs/world_args.h"
 
-namespace rpb::app {
+namespace rpb {
 
 /// What a run set is asked for, as given on the command line (names unparsed).
 struct RunArgs {
@@ -50,4 +50,4 @@ struct CheckedRun {
 /// std::invalid_argument, or InputError for a bad map or schedule file.
 CheckedRun checked_run_config(const RunArgs& args);
 
-}  // namespace rpb::app
+}  // namespace rpb

@@ -3,21 +3,22 @@
 // line-precise errors ("FILE:LINE: message"). docs/scenarios.md, "Scenario files", lists the keys.
 //
 // A command that takes `--scenario FILE` reads it, then lets every option given on the command
-// line override the file's value; its outputs record the scenario: its contents and the contents of
-// the map it names, with the path only as information (docs/scenarios.md, "What outputs record").
+// line override the file's value (the command line's side, CLI11's, is apps/scenario_options.h); its outputs
+// record the scenario: its contents and the contents of the map it names, with the path only as information
+// (docs/scenarios.md, "What outputs record").
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "world_args.h"
+#include "rpb/runs/world_args.h"
 
-namespace rpb::app {
+namespace rpb {
 
 /// A scenario as read from its file.
 struct Scenario {
@@ -54,21 +55,25 @@ Scenario parse_scenario(const std::string& text, const std::string& path);
 void refuse_keys_except(const Scenario& scenario, const std::vector<std::string>& allowed,
                         const std::string& user);
 
-/// Copies into `args` (and `seed`) every value of `scenario` whose option `cmd` was not given.
-void apply_scenario(const Scenario& scenario, const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed);
+/// Whether a command-line option ("--thrust", "--seed") was given: the command line's values
+/// override a scenario's.
+using OptionGiven = std::function<bool(const std::string& option)>;
 
-/// Adds `--scenario FILE` to `cmd` (into args.scenario).
-void add_scenario_option(CLI::App& cmd, WorldArgs& args);
+/// Copies into `args` (and `seed`) every value of `scenario` whose option was not `given`.
+void apply_scenario(const Scenario& scenario, const OptionGiven& given, WorldArgs& args, std::uint64_t* seed);
+
+/// Refuses a setting only the force dynamics reads (thrust, friction, ...) that was `given` on the
+/// command line or set by `scenario` (null: none) while args.dynamics is servo: "--thrust needs
+/// --dynamics force" or "FILE:LINE: 'physics.thrust' needs --dynamics force" (docs/physics.md,
+/// "Dynamics: servo and force"). A default nobody gave is never refused.
+void refuse_force_only_under_servo(const OptionGiven& given, const WorldArgs& args, const Scenario* scenario);
 
 /// Where args.scenario names a file: reads it, applies it (apply_scenario) and sets
-/// args.scenario_record. Then, with or without a scenario, refuses a setting only the force
-/// dynamics reads (thrust, friction, ...) that the command line or the scenario gave while the
-/// dynamics is servo: "--thrust needs --dynamics force" or "FILE:LINE: 'physics.thrust' needs
-/// \"dynamics\": \"force\"" (docs/physics.md, "Dynamics: servo and force").
-void use_scenario(const CLI::App& cmd, WorldArgs& args, std::uint64_t* seed);
+/// args.scenario_record; then, with or without a scenario, refuse_force_only_under_servo.
+void use_scenario(const OptionGiven& given, WorldArgs& args, std::uint64_t* seed);
 
 /// What outputs record of a scenario: null without one, else {"path", "contents"} and, where it
 /// names a map, "map": {"path", "contents"} (the map file's text).
 nlohmann::ordered_json scenario_record(const std::optional<Scenario>& scenario);
 
-}  // namespace rpb::app
+}  // namespace rpb

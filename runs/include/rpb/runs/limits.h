@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace rpb::app {
+namespace rpb {
 
 /// The most runs of a run set.
 inline constexpr std::uint64_t kMaxRuns = 10'000;
@@ -64,4 +64,4 @@ inline constexpr RealRange kCurrentRange{-kMaxPhysicalValue, kMaxPhysicalValue, 
 /// --relocate-fraction, "nonstationary.fraction": a fraction in (0, 1].
 inline constexpr RealRange kRelocateFractionRange{0, 1, false};
 
-}  // namespace rpb::app
+}  // namespace rpb
