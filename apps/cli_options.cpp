@@ -84,7 +84,9 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
   cmd.add_option("--thrust", args.thrust, "Force dynamics: thrust of an action, newtons")
       ->check(real_in(kNonNegativePhysicalRange))
       ->capture_default_str();
-  cmd.add_option("--friction", args.friction, "Force dynamics: linear floor friction rate, 1/s")
+  cmd.add_option(
+         "--friction", args.friction,
+         "Force dynamics: the agent's drag rate k, 1/s (dv/dt = -k v; the agent has no contact friction)")
       ->check(real_in(kNonNegativePhysicalRange))
       ->capture_default_str();
   cmd.add_option("--restitution", args.restitution,

@@ -216,9 +216,10 @@ TEST(FreeScene, ABallRollingWithoutSlippingDownASlopeAcceleratesAtFiveSeventhsGS
 TEST(FreeScene, ACollisionOfTwoBallsConservesMomentumAndReversesTheRelativeVelocityTimesE) {
   // Two balls on a frictionless floor, head on along x: momentum m1 v1 + m2 v2 is conserved and
   // the relative velocity after is -e times before (e = 0.5 x 1.0, the product of the materials).
-  // Resting on the floor, the heavier ball sinks deeper into it (by its weight's correction, about
-  // 1e-4 m), so the line of centres tilts by about 1e-4 rad and that fraction of the impulse goes
-  // into the floor: momentum holds within 1e-4 of m1 |v1| + m2 |v2|.
+  // Both balls rest on the floor at the same height, so the line of centres is level and the whole
+  // impulse stays horizontal: what remains is float rounding, each step rounding each velocity by
+  // up to 16 units of 2^-24 relative (float_velocity), so after n steps the momentum is within
+  // (n + 1) 16 2^-24 of m1 |v1| + m2 |v2|, and so is the sideways velocity of |v1|.
   Scene scene(free_scene(1.0 / 32, 0.0, 0.0));
   add_flat_floor(scene);
   const double m1 = 2, m2 = 3, v1 = 3, v2 = -1;
@@ -229,12 +230,13 @@ TEST(FreeScene, ACollisionOfTwoBallsConservesMomentumAndReversesTheRelativeVeloc
   scene.place_ball(b, {2, 0, 0.4});
   scene.set_ball_horizontal_velocity(a, v1, 0);
   scene.set_ball_horizontal_velocity(b, v2, 0);
-  for (int i = 0; i < 64; ++i) scene.step();
+  const int steps = 64;
+  for (int i = 0; i < steps; ++i) scene.step();
   const double u1 = scene.ball(a).velocity.x, u2 = scene.ball(b).velocity.x;
   const double scale = m1 * std::abs(v1) + m2 * std::abs(v2);
-  EXPECT_NEAR(m1 * u1 + m2 * u2, m1 * v1 + m2 * v2, 1e-4 * scale);
+  EXPECT_NEAR(m1 * u1 + m2 * u2, m1 * v1 + m2 * v2, float_velocity(steps, 1) * scale);
   EXPECT_NEAR(u2 - u1, -0.5 * (v2 - v1), kRebound * std::abs(v2 - v1));
-  EXPECT_NEAR(scene.ball(a).velocity.y, 0.0, 1e-4 * std::abs(v1));
+  EXPECT_NEAR(scene.ball(a).velocity.y, 0.0, float_velocity(steps, 1) * std::abs(v1));
 }
 
 // A random walk of thrusts among walls with two balls: every pose, bit for bit.

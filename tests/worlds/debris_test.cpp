@@ -188,8 +188,8 @@ TEST(RollingDebris, ASeedReplaysBitIdentically) {
 TEST(RollingDebris, DriftChangesTheDebrisMassAndNeedsDebris) {
   // The debris' mass drifts to 10^6 kg from the second episode on: pushed west from the start,
   // sar's debris at (4, 3) moves in the first episode and stays put (within the 1e-3 m a 16 N push
-  // moves 10^6 kg in an action's contacts) in the second. The grip drifts as a value the world
-  // reports; neither drifts without debris.
+  // moves 10^6 kg in an action's contacts) in the second. Neither it nor the grip drifts without
+  // debris (the grip's effect: DriftOfTheGripToZeroLeavesAPushedBallSlidingUnturned).
   WorldOptions o = sar_force({});
   o.debris = true;
   o.drift = {{.parameter = DriftParameter::kDebrisMass, .low = 1e6, .high = 1e6, .every_episodes = 1}};
@@ -207,6 +207,36 @@ TEST(RollingDebris, DriftChangesTheDebrisMassAndNeedsDebris) {
   WorldOptions none = sar_force({});
   none.drift = o.drift;
   EXPECT_THROW(make_world(none), std::invalid_argument);
+}
+
+TEST(RollingDebris, DriftOfTheGripToZeroLeavesAPushedBallSlidingUnturned) {
+  // The grip is the ball's Coulomb friction with the floor; the agent has none. Pushed west from
+  // the start, sar's ball at (4, 3) rolls with its grip of 0.8 in the first episode: the floor's
+  // friction turns the slide into a roll, so it turns. With the grip drifted to 0 in the second,
+  // no contact can make it turn: the agent's push and the floor's support act along lines through
+  // its centre, and no contact has friction, so its spin stays zero up to the float rounding of
+  // those lines (a lever arm of 2^-24 of the radius: a turn of about 1e-7 of the 2 rad a grip's
+  // roll gives over the push; bound 1e-6), while it still slides away.
+  WorldOptions o = sar_force({});
+  o.debris = true;
+  o.drift = {{.parameter = DriftParameter::kDebrisGrip, .low = 0, .high = 0, .every_episodes = 1}};
+  const auto world = make_world(o);
+  for (int episode = 1; episode <= 2; ++episode) {
+    world->reset(episode == 1 ? std::optional<std::uint64_t>(5) : std::nullopt);
+    for (int i = 0; i < 4; ++i) world->step(kWest);
+    const Snapshot snapshot = world->snapshot();
+    const Body* ball = nullptr;
+    for (const Body& b : snapshot.bodies)
+      if (b.kind == BodyKind::kDebris && (ball == nullptr || std::abs(b.y - 4) < std::abs(ball->y - 4)))
+        ball = &b;
+    ASSERT_NE(ball, nullptr);
+    EXPECT_GT(3.0 - ball->x, 0.1) << episode;  // pushed west either way
+    const double turned = std::hypot(ball->turn[1], ball->turn[2], ball->turn[3]);  // sin(angle / 2)
+    if (episode == 1)
+      EXPECT_GT(turned, 0.05) << episode;  // turned by more than 5 degrees
+    else
+      EXPECT_LT(turned, 1e-6) << episode;
+  }
 }
 
 }  // namespace
