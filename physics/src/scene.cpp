@@ -172,10 +172,7 @@ struct Scene::Impl {
     agent->setFlags(agent->getFlags() | BT_DISABLE_WORLD_GRAVITY);                   // set_drag gives its own
     apply_material(*agent, s.agent_material);
     set_drag(*agent, s.agent_drag, false);
-    if (s.continuous) {
-      agent->setCcdMotionThreshold(static_cast<btScalar>(s.agent_radius / 2));
-      agent->setCcdSweptSphereRadius(static_cast<btScalar>(s.agent_radius * 0.9));
-    }
+    set_continuous(s.continuous);
     world.addRigidBody(agent.get(), kAgentGroup, kSolidGroup | kFloorGroup | kBallGroup);
   }
 
@@ -224,6 +221,14 @@ struct Scene::Impl {
     body.setDamping(damping(drag), spin ? damping(drag) : 0);
     const double scale = force_scale(drag, settings.tick_seconds);
     body.setGravity(btVector3(0, 0, static_cast<btScalar>(-settings.gravity * scale)));
+  }
+
+  // The agent's continuous collision detection: Bullet sweeps a sphere of 0.9 radii along a step
+  // whose motion exceeds half a radius, and stops the agent at the first contact on the way.
+  void set_continuous(bool on) {
+    settings.continuous = on;
+    agent->setCcdMotionThreshold(on ? static_cast<btScalar>(settings.agent_radius / 2) : 0);
+    agent->setCcdSweptSphereRadius(on ? static_cast<btScalar>(settings.agent_radius * 0.9) : 0);
   }
 
   // Drops every pair of `body`: its manifolds and their warm-start impulses.
@@ -434,6 +439,11 @@ void Scene::set_agent(double mass, const Material& material, double drag) {
   set_mass(*s.agent, mass);
   apply_material(*s.agent, material);
   s.set_drag(*s.agent, drag, false);
+}
+
+void Scene::set_agent_continuous(bool on) {
+  assert(impl_->settings.free_agent);
+  impl_->set_continuous(on);
 }
 
 Vec3 Scene::agent_position() const { return from_bt(impl_->agent->getWorldTransform().getOrigin()); }

@@ -101,6 +101,38 @@ TEST(ForceDynamics, ASeedReplaysBitIdenticallyAndAnotherSeedDiffers) {
   }
 }
 
+TEST(ForceDynamics, FastStepsNeverCarryTheAgentThroughAWall) {
+  // One action as one step of 1/8 s under 22 N with a drag of 2 /s: the terminal speed, 11 m/s
+  // (12.1 with the noise), carries the agent up to 1.5 m in a step, farther than a wall is thick,
+  // so the world turns on continuous collision detection (docs/physics.md, "Force dynamics"),
+  // which stops the agent at the first contact along the step. In a random walk of 4,000 actions
+  // its surface then never passes the outer wall's inner face by a radius (its centre stays in
+  // the world). The same walk at the defaults (no CCD: at most 4.4 m/s, 0.14 m a step) sinks no
+  // deeper than one step's travel.
+  for (const bool fast : {true, false}) {
+    WorldOptions o = force_options("sar", 0.1);
+    if (fast) {
+      o.physics.ticks_per_action = 1;
+      o.physics.force.steps_per_tick = 1;
+      o.physics.force.thrust = 22;
+      o.physics.force.friction = 2;
+    }
+    const auto world = make_world(o);
+    world->reset(3);
+    const Layout& l = world->layout();
+    Rng rng(11);
+    double worst = 0;  // the farthest the centre came past the bounds, metres
+    for (int i = 0; i < 4000; ++i) {
+      const StepResult r = world->step(static_cast<int>(rng.below(4)));
+      const Point p = agent(*world);
+      const double low = -0.5 + 0.3, high_x = l.cols - 0.5 - 0.3, high_y = l.rows - 0.5 - 0.3;
+      worst = std::max({worst, low - p.x, low - p.y, p.x - high_x, p.y - high_y});
+      if (r.terminated || r.truncated) world->reset();
+    }
+    EXPECT_LT(worst, fast ? 0.3 : 0.14) << (fast ? "fast" : "defaults");
+  }
+}
+
 TEST(ForceDynamics, NoiseChangesTheMotion) {
   const auto quiet = make_world(force_options("sar", 0.0));
   const auto noisy = make_world(force_options("sar", 0.2));

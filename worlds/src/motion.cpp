@@ -169,10 +169,36 @@ physics::BallSettings ForceMotion::debris_ball(const Debris& d) const {
       .drag = d.friction};
 }
 
+namespace {
+
+// Whether the agent needs continuous collision detection (docs/physics.md, "Force dynamics"): when
+// one step at the terminal speed of its strongest thrust (with the magnitude noise, the current at
+// the deepest row and the pull of the steepest slope) could carry it farther than its diameter.
+// Below that, the deepest a step sinks it into a wall or obstacle (one cell, 1 m thick) leaves its
+// centre on the near side of the wall's middle, and the contact pushes it back out; above, it
+// could come out on the far side.
+bool needs_continuous(const PhysicsSettings& s, const Layout& layout) {
+  const ForceSettings& f = s.force;
+  if (f.continuous || !(f.friction > 0)) return true;
+  const double thruster = *std::max_element(f.thruster.begin(), f.thruster.end());
+  double sine = 0;
+  for (const Floor& floor : layout.floor) {
+    const double rise = std::hypot(floor.rise_x, floor.rise_y);
+    sine = std::max(sine, rise / std::hypot(1.0, rise));
+  }
+  const double speed = f.thrust * (1 + f.magnitude_noise) * thruster / (s.agent_mass * f.friction) +
+                       f.gravity * sine / f.friction + std::abs(f.current_per_depth) * layout.rows;
+  const double h = s.action_seconds / (s.ticks_per_action * f.steps_per_tick);
+  return speed * h > 2 * s.agent_radius;
+}
+
+}  // namespace
+
 void ForceMotion::set_physics(const PhysicsSettings& settings) {
   settings_ = settings;
   if (!scene_) return;
   scene_->set_agent(settings.agent_mass, agent_material(), settings.force.friction);
+  scene_->set_agent_continuous(needs_continuous(settings, *layout_));
   const std::vector<Debris>& debris = settings.force.debris;
   for (std::size_t i = 0; i < debris.size(); ++i)
     scene_->set_ball(static_cast<int>(i), debris_ball(debris[i]));
@@ -191,7 +217,7 @@ void ForceMotion::load(const Layout& layout) {
                              .gravity = f.gravity,
                              .agent_material = agent_material(),
                              .agent_drag = f.friction,
-                             .continuous = f.continuous});
+                             .continuous = needs_continuous(s, layout)});
   // The floor, the outer wall (four slabs one cell thick, as the servo scene) and the solid cells,
   // reaching from below the lowest floor to a metre above the highest.
   const auto [low, high] = add_floor(layout);

@@ -167,6 +167,10 @@ class Scene {
   /// Free scene: changes the agent's mass, surface and drag (drift); its motion is kept.
   void set_agent(double mass, const Material& material, double drag);
 
+  /// Free scene: turns the agent's continuous collision detection on or off (SceneSettings::
+  /// continuous); its motion is kept.
+  void set_agent_continuous(bool on);
+
   /// The agent's centre, metres.
   Vec3 agent_position() const;
 
