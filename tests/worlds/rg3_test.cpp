@@ -64,6 +64,32 @@ TEST_P(ResourceGathering3, AnAttackEndsTheEpisodeWithMinusOneEnemy) {
   EXPECT_NEAR(rate, Rg3Rules::kAttackChance, 4 * sigma);
 }
 
+TEST(ResourceGathering3Force, AThrustThatDoesNotYetLeaveHomeDoesNotEndTheEpisode) {
+  // In the force dynamics a thrust from rest carries the agent e^{-1} = 0.37 m in its action
+  // (docs/physics.md, "Force dynamics"), so the first action east ends in the home cell without a
+  // bump: that is neither entering home nor bumping on it, and the episode goes on. The next
+  // actions east carry it out; coming back west into home ends the episode, empty-handed.
+  WorldOptions o{.name = "rg3", .backend = Backend::kBullet, .fixed_start = true};
+  o.physics.dynamics = Dynamics::kForce;
+  o.physics.force.direction_noise = 0;
+  o.physics.force.magnitude_noise = 0;
+  o.physics.force.velocity_state = false;  // the state is the rules' own: cell * 4 + what is carried
+  auto world = make_world(o);
+  world->reset(1);
+  const int home = world->layout().start;
+  const StepResult first = world->step(kEast);
+  EXPECT_FALSE(first.terminated);
+  EXPECT_EQ(first.state, home * 4);  // still home, carrying nothing
+  StepResult r = first;
+  for (int i = 0; i < 6 && r.state / 4 == home; ++i) r = world->step(kEast);
+  ASSERT_NE(r.state / 4, home) << "the agent never left home";
+  EXPECT_FALSE(r.terminated);
+  for (int i = 0; i < 12 && !r.terminated; ++i) r = world->step(kWest);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.state / 4, home);
+  EXPECT_EQ(r.reward, (Vector{{0.0, 0.0, 0.0}}));
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, ResourceGathering3, ::testing::Values(Backend::kGrid, Backend::kBullet),
                          [](const auto& info) { return std::string(backend_name(info.param)); });
 

@@ -5,7 +5,10 @@
 // it up. On each action that touches an enemy's zone the agent is attacked with probability
 // kAttackChance (one draw per action): enemy -1 and the episode ends. Entering home — or bumping
 // into the border while standing on it — ends the episode with +1 gold and +1 gem for what is
-// carried (nothing for an empty return). Step limit 100 (MO-Gymnasium registers 100).
+// carried (nothing for an empty return). An action that begins and ends on home without a bump
+// (in the force dynamics, a thrust from rest that does not yet carry the agent out of the cell)
+// neither enters it nor bumps: the episode goes on. On the grid and in servo every unblocked move
+// leaves its cell, so there this is MO-Gymnasium's rule exactly. Step limit 100 (MO-Gymnasium registers 100).
 // State (both encodings; the paper does not define this world): cell * 4 + carrying_gold * 2 +
 // carrying_gem, MO-Gymnasium's observation (X, Y, gold, gem).
 #pragma once
@@ -45,7 +48,7 @@ struct Rg3Rules {
       out.reward[0] = -1.0;
       out.terminated = true;
       out.events |= kEventAttack;
-    } else if (move.cell == r.home) {
+    } else if (move.cell == r.home && (move.from != r.home || move.blocked())) {
       out.reward[1] = s.gold ? 1.0 : 0.0;
       out.reward[2] = s.gem ? 1.0 : 0.0;
       out.terminated = true;
