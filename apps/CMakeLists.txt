@@ -9,7 +9,7 @@ if(RPB_FUZZ)
   return()
 endif()
 
-add_executable(rpb main.cpp bench_command.cpp experiment_command.cpp golden_command.cpp modelgap_command.cpp output.cpp output_record.cpp pareto_command.cpp
+add_executable(rpb main.cpp bench_command.cpp experiment_command.cpp golden_command.cpp modelgap_command.cpp output_record.cpp pareto_command.cpp
                    render_command.cpp run_command.cpp simulate_command.cpp worlds_command.cpp)
 target_compile_definitions(rpb PRIVATE RPB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rpb PRIVATE rpb_cli rpb::runs rpb::render rpb::learning rpb::worlds CLI11::CLI11 nlohmann_json::nlohmann_json

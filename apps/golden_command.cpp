@@ -23,12 +23,12 @@
 
 #include "cli_options.h"
 #include "command_error.h"
-#include "output.h"
 #include "rpb/learning/configuration.h"
 #include "rpb/learning/offline.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
 #include "rpb/learning/sql.h"
+#include "rpb/runs/output.h"
 #include "rpb/worlds/checksum.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/rng.h"

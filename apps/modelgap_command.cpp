@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "cli_options.h"
-#include "output.h"
 #include "rpb/learning/model_gap.h"
 #include "rpb/learning/offline.h"
 #include "rpb/learning/planning.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
 #include "rpb/learning/sql.h"
+#include "rpb/runs/output.h"
 #include "rpb/worlds/input.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"

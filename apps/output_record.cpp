@@ -1,6 +1,6 @@
 #include "output_record.h"
 
-#include "output.h"
+#include "rpb/runs/output.h"
 
 namespace rpb::app {
 

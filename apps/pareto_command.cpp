@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "cli_options.h"
-#include "output.h"
 #include "rpb/learning/coverage_set.h"
 #include "rpb/learning/offline.h"
 #include "rpb/learning/pareto.h"
+#include "rpb/runs/output.h"
 #include "rpb/worlds/map_file.h"
 #include "rpb/worlds/registry.h"
 #include "rpb/worlds/world.h"

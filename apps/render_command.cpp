@@ -10,7 +10,6 @@
 #include <stdexcept>
 
 #include "cli_options.h"
-#include "output.h"
 #include "output_record.h"
 #include "rpb/learning/coverage_set.h"
 #include "rpb/learning/offline.h"
@@ -18,6 +17,7 @@
 #include "rpb/learning/protocol.h"
 #include "rpb/render/episode_video.h"
 #include "rpb/render/video.h"
+#include "rpb/runs/output.h"
 #include "rpb/worlds/input.h"
 #include "scenario_options.h"
 

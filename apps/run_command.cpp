@@ -10,10 +10,10 @@
 #include <thread>
 
 #include "cli_options.h"
-#include "output.h"
 #include "rpb/learning/configuration.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
+#include "rpb/runs/output.h"
 #include "rpb/runs/run_config.h"
 #include "rpb/worlds/input.h"
 #include "scenario_options.h"

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "cli_options.h"
-#include "output.h"
 #include "output_record.h"
+#include "rpb/runs/output.h"
 #include "rpb/worlds/rng.h"
 #include "rpb/worlds/world.h"
 #include "scenario_options.h"

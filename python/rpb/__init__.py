@@ -4,7 +4,7 @@
   MO-Gymnasium's API (``rpb.env.WorldEnv``);
 - ``rpb.vector.make(world, num_envs, backend=..., num_threads=..., seed=...)``: many worlds
   stepped by C++ threads (``rpb.vector.VectorEnv``);
-- ``rpb.run(...)``, ``rpb.load_coverage_set(path)``, ``rpb.plan(world, weights, gamma)``: the
+- ``rpb.run(...)``, ``rpb.experiment(name, out=...)``, ``rpb.load_coverage_set(path)``, ``rpb.plan(world, weights, gamma)``: the
   learners, their coverage sets and exact planning (``rpb.learn``);
 - ``rpb.worlds()``: the registered worlds.
 
@@ -20,13 +20,13 @@ import copy as _copy
 from . import _rpb
 from . import spaces, vector
 from .env import WorldEnv
-from .learn import CoverageSet, Plan, RunSet, load_coverage_set, plan, run, save_coverage_set
+from .learn import CoverageSet, Plan, RunSet, experiment, load_coverage_set, merge, plan, run, save_coverage_set
 
 __version__ = _rpb.__version__
 
 __all__ = [
     "make", "worlds", "env_id", "WorldEnv", "vector", "spaces", "run", "RunSet", "CoverageSet",
-    "load_coverage_set", "save_coverage_set", "plan", "Plan", "__version__",
+    "load_coverage_set", "save_coverage_set", "plan", "Plan", "experiment", "merge", "__version__",
 ]
 
 

@@ -7,7 +7,9 @@ results do not depend on ``jobs``) and returns a ``RunSet``: its episodes (the c
 ``episodes.csv``), its summary (the figures of ``summary.json`` as NumPy arrays) and each run's
 coverage set. ``rpb.load_coverage_set(path)`` reads a ``.rpbcs`` file; ``CoverageSet.policy(w)``
 acts with the stored policy chosen for preference ``w``. ``rpb.plan(world, w, gamma)`` plans
-exactly for one preference.
+exactly for one preference. ``rpb.experiment(name, out=..., world=..., backend=..., scale=...)``
+runs an experiment into a folder, as ``rpb experiment`` does, and ``rpb.merge(out, shards)``
+combines shard folders.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ try:
 except ImportError:  # pragma: no cover - pandas is optional
     _pandas = None
 
-__all__ = ["run", "RunSet", "CoverageSet", "load_coverage_set", "save_coverage_set", "plan", "Plan"]
+__all__ = ["run", "experiment", "merge", "RunSet", "CoverageSet", "load_coverage_set", "save_coverage_set", "plan", "Plan"]
 
 CoverageSet = _rpb.CoverageSet
 
@@ -84,6 +86,43 @@ def run(world: str | None = None, *, quality: bool = True, **options) -> RunSet:
     args.no_quality = not quality
     out = _rpb.run(args)
     return RunSet(episode_arrays=out["episodes"], summary=out["summary"], coverage_sets=list(out["coverage_sets"]))
+
+
+# experiment()'s keywords and the options of `rpb experiment` they stand for.
+_EXPERIMENT_OPTIONS = {
+    "config": "--config", "world": "--world", "backend": "--backend", "scale": "--scale", "jobs": "--jobs",
+    "seed": "--seed", "shard": "--shard", "phase": "--phase", "sweeps": "--sweeps",
+    "ticks_per_action": "--ticks-per-action", "runs": "--runs", "episodes_per_pref": "--episodes-per-pref",
+    "scenario": "--scenario",
+}
+
+
+def experiment(name: str, *, out, progress: bool = False, **options) -> str:
+    """Runs one of the paper's experiments into the folder ``out``, exactly as ``rpb experiment NAME
+    --out OUT`` does: the same plan, checks, messages, resume, lock and shards, and the same files,
+    byte for byte. Keywords are the command's options with ``-`` as ``_``: config, world, backend,
+    scale, jobs (default: all cores), seed, shard ("K/N"), phase, sweeps, ticks_per_action, runs,
+    episodes_per_pref (physical only) and scenario (a file whose values apply where no keyword
+    gives one). ``progress=True`` prints the command's progress lines on stderr. Returns the line
+    that says what was written; a bad option raises ValueError with the command line's message.
+    """
+    request = _rpb.ExperimentRequest()
+    request.name = name
+    request.out = os.fspath(out)
+    given = []
+    for key, value in options.items():
+        if key not in _EXPERIMENT_OPTIONS:
+            raise TypeError(f"unknown experiment option '{key}'")
+        if value is None:
+            continue
+        setattr(request, key, os.fspath(value) if isinstance(value, os.PathLike) else value)
+        given.append(_EXPERIMENT_OPTIONS[key])
+    return _rpb.experiment(request, given, progress)
+
+
+def merge(out, shards) -> str:
+    """Combines the shard folders of an experiment into ``out``, exactly as ``rpb merge`` does."""
+    return _rpb.merge(os.fspath(out), [os.fspath(s) for s in shards])
 
 
 def load_coverage_set(path) -> CoverageSet:

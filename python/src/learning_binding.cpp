@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "rpb/learning/planning.h"
 #include "rpb/learning/preferences.h"
 #include "rpb/learning/protocol.h"
+#include "rpb/runs/experiment_engine.h"
 #include "rpb/runs/run_config.h"
 #include "rpb/runs/world_args.h"
 
@@ -233,6 +235,48 @@ void bind_learning(py::module_& m) {
       .def_readwrite("max_offline_episodes", &RunArgs::max_offline_episodes)
       .def_readwrite("no_quality", &RunArgs::no_quality);
   m.def("run", &run, py::arg("args"), "Runs a run set; its episodes, summary and coverage sets");
+
+  py::class_<ExperimentRequest>(m, "ExperimentRequest",
+                                "An experiment's arguments, as `rpb experiment` takes them")
+      .def(py::init<>())
+      .def_readwrite("name", &ExperimentRequest::name)
+      .def_readwrite("config", &ExperimentRequest::config)
+      .def_readwrite("world", &ExperimentRequest::world)
+      .def_readwrite("backend", &ExperimentRequest::backend)
+      .def_readwrite("scale", &ExperimentRequest::scale)
+      .def_readwrite("jobs", &ExperimentRequest::jobs)
+      .def_readwrite("seed", &ExperimentRequest::seed)
+      .def_readwrite("shard", &ExperimentRequest::shard)
+      .def_readwrite("phase", &ExperimentRequest::phase)
+      .def_readwrite("sweeps", &ExperimentRequest::sweeps)
+      .def_readwrite("out", &ExperimentRequest::out)
+      .def_readwrite("ticks_per_action", &ExperimentRequest::ticks_per_action)
+      .def_readwrite("runs", &ExperimentRequest::runs)
+      .def_readwrite("episodes_per_pref", &ExperimentRequest::episodes)
+      .def_readwrite("scenario", &ExperimentRequest::scenario);
+  // The experiment runs without the GIL; its progress lines go to stderr, as the command line's.
+  m.def(
+      "experiment",
+      [](ExperimentRequest request, const std::vector<std::string>& given, bool progress) {
+        const auto was_given = [&given](const std::string& option) {
+          return std::find(given.begin(), given.end(), option) != given.end();
+        };
+        py::gil_scoped_release release;
+        apply_experiment_scenario(was_given, request);
+        const ExperimentProgress report = [](const std::string& line) {
+          std::fprintf(stderr, "%s\n", line.c_str());
+        };
+        return run_experiment(request, progress ? report : ExperimentProgress{});
+      },
+      py::arg("request"), py::arg("given"), py::arg("progress") = false,
+      "Runs an experiment into request.out, as `rpb experiment` does; the line that says what it wrote");
+  m.def(
+      "merge",
+      [](const std::string& out, const std::vector<std::string>& sources) {
+        py::gil_scoped_release release;
+        return merge_experiments(out, sources);
+      },
+      py::arg("out"), py::arg("sources"), "Combines shard folders into `out`, as `rpb merge` does");
 
   py::class_<Policy>(m, "Policy", "A stored policy: policy(state) is its action")
       .def("__call__", &Policy::operator(), py::arg("state"))

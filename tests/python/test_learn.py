@@ -1,6 +1,9 @@
 """rpb.run: the same run set as `rpb run` (episodes and coverage sets), its summary, loading a
-saved coverage set and acting with it, and the command line's messages for bad arguments."""
+saved coverage set and acting with it, and the command line's messages for bad arguments;
+rpb.experiment: the same folder as `rpb experiment`."""
 
+import json
+import os
 import subprocess
 
 import numpy as np
@@ -93,3 +96,41 @@ def test_bad_arguments_raise_the_command_lines_messages(rpb_exe, tmp_path):
                                          "--out", out, *argv)
     with pytest.raises(TypeError):
         rpb.run("dst", no_such_option=1)
+
+
+def _folder(root):
+    """Every file under `root` by its relative path, with its bytes."""
+    files = {}
+    for folder, _, names in os.walk(root):
+        for name in names:
+            path = os.path.join(folder, name)
+            with open(path, "rb") as f:
+                files[os.path.relpath(path, root)] = f.read()
+    return files
+
+
+def test_experiment_writes_the_command_lines_folder_byte_for_byte(tmp_path, rpb_exe):
+    # The same experiment through Python and through `rpb experiment`: every file the same, byte
+    # for byte, but timing.json, whose seconds are the wall time of each run (its keys agree).
+    wrote = rpb.experiment("phi", world="dst", backend="grid", scale="quick", seed=3, jobs=2,
+                           out=tmp_path / "py")
+    assert wrote == f"wrote {tmp_path / 'py'}/{{results.json,runs.csv,prefs.csv}}"
+    subprocess.run([rpb_exe, "experiment", "phi", "--world", "dst", "--backend", "grid", "--scale", "quick",
+                    "--seed", "3", "--jobs", "1", "--out", str(tmp_path / "cli")],
+                   check=True, capture_output=True)
+    py, cli = _folder(tmp_path / "py"), _folder(tmp_path / "cli")
+    assert sorted(py) == sorted(cli)
+    assert len(py) > 10
+    for name in py:
+        if name == "timing.json":
+            assert json.loads(py[name]).keys() == json.loads(cli[name]).keys()
+        else:
+            assert py[name] == cli[name], name
+
+
+def test_experiment_refuses_bad_options_with_the_command_lines_message(tmp_path):
+    with pytest.raises(ValueError, match="unknown scale 'huge' \\(expected paper or quick\\)"):
+        rpb.experiment("phi", world="dst", backend="grid", scale="huge", out=tmp_path / "x")
+    with pytest.raises(TypeError, match="unknown experiment option 'colour'"):
+        rpb.experiment("phi", colour="red", out=tmp_path / "x")
+    assert not (tmp_path / "x").exists()

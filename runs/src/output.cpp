@@ -1,4 +1,4 @@
-#include "output.h"
+#include "rpb/runs/output.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -19,7 +19,7 @@
 
 #include "rpb/worlds/input.h"
 
-namespace rpb::app {
+namespace rpb {
 namespace {
 
 namespace fs = std::filesystem;
@@ -254,4 +254,4 @@ void OutputFolder::commit() {
   committed_ = true;
 }
 
-}  // namespace rpb::app
+}  // namespace rpb

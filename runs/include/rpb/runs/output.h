@@ -17,7 +17,7 @@
 #include <memory>
 #include <string>
 
-namespace rpb::app {
+namespace rpb {
 
 /// Writes `text` to `path` atomically; throws std::runtime_error with a one-line message.
 void write_file_atomically(const std::string& path, const std::string& text);
@@ -73,4 +73,4 @@ class OutputFolder {
 /// Prints `text` on stdout when `path` is empty, else writes it to `path` atomically.
 void write_output(const std::string& path, const std::string& text);
 
-}  // namespace rpb::app
+}  // namespace rpb
