@@ -263,8 +263,9 @@ std::string coverage_world_problem(const CoverageSet& set, const WorldSpec& spec
   if (set.world != spec.name)
     return fmt::format("the policy file is for world '{}', not '{}'", excerpt(set.world), spec.name);
   if (set.world_version > spec.version)
-    return fmt::format("the policy file was learned in {} version {}, newer than this build's {} (version {})",
-                       spec.name, set.world_version, spec.name, spec.version);
+    return fmt::format(
+        "the policy file was learned in {} version {}, newer than this build's {} (version {})", spec.name,
+        set.world_version, spec.name, spec.version);
   return {};
 }
 

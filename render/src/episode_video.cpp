@@ -406,7 +406,8 @@ VideoResult film_side_by_side(const std::vector<World*>& worlds, const std::vect
   const int panel_width = vs.width / n / 2 * 2;
   if (panel_width < 16) throw VideoError(fmt::format("{} panels do not fit in {} pixels", n, vs.width));
   if (!(vs.fps >= kMinFps && vs.fps <= kMaxFps))
-    throw VideoError(fmt::format("a frame rate of {} frames/s is outside {} to {}", vs.fps, kMinFps, kMaxFps));
+    throw VideoError(
+        fmt::format("a frame rate of {} frames/s is outside {} to {}", vs.fps, kMinFps, kMaxFps));
   if (!vs.frames_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(vs.frames_dir, ec);

@@ -230,7 +230,7 @@ TEST(RollingDebris, DriftOfTheGripToZeroLeavesAPushedBallSlidingUnturned) {
       if (b.kind == BodyKind::kDebris && (ball == nullptr || std::abs(b.y - 4) < std::abs(ball->y - 4)))
         ball = &b;
     ASSERT_NE(ball, nullptr);
-    EXPECT_GT(3.0 - ball->x, 0.1) << episode;  // pushed west either way
+    EXPECT_GT(3.0 - ball->x, 0.1) << episode;                                       // pushed west either way
     const double turned = std::hypot(ball->turn[1], ball->turn[2], ball->turn[3]);  // sin(angle / 2)
     if (episode == 1)
       EXPECT_GT(turned, 0.05) << episode;  // turned by more than 5 degrees

@@ -46,7 +46,7 @@ inline constexpr double kMaxFps = 240;
 struct VideoSettings {
   int width = 640;  ///< The whole video's; a comparison splits it between its panels.
   int height = 480;
-  double fps = 30;  ///< In [kMinFps, kMaxFps].
+  double fps = 30;            ///< In [kMinFps, kMaxFps].
   std::string out;            ///< .mp4 (H.264, MJPG/.avi fallback) or .avi.
   std::string frames_dir;     ///< When set, every frame is also written there as a PNG.
   double hold_seconds = 1.5;  ///< How long the last moment of each episode is shown.
