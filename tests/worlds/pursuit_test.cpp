@@ -72,16 +72,17 @@ TEST(PursuingEnemies, OutsideItsZoneAnEnemyKeepsToItsPost) {
 TEST(PursuingEnemies, InsideItsZoneAnEnemyReachesAStillAgentAtTheHandComputedTime) {
   // The agent stands still at (3, 2), (2, 1) m. The enemy at (1, 2), (2, 3) m, is d = 2 m away,
   // its post (gliding to (3, 3) m) stays within 2.5 m of the agent, so it comes straight down at
-  // s = 2 m/s: y = 3 - 2 t. It touches the agent when the distance falls below r = agent radius
-  // 0.3 + zone volume 0.35 = 0.65 m, at t = (d - r) / s = 0.675 s: within the third action
-  // (0.5 to 0.75 s), not in the first two. The other enemy, (0, 3) at (3, 4) m, is 3.2 m away
-  // and stays.
+  // s = 2 m/s: y = 3 - 2 t. It touches the agent when the distance across the floor falls below
+  // r = sqrt(0.65^2 - 0.05^2) = 0.648 m (agent radius 0.3 plus ball radius 0.35, less the 5 cm
+  // their centres differ in height; docs/physics.md, "Pursuing enemies"), at t = (d - r) / s =
+  // 0.676 s: within the third action (0.5 to 0.75 s), not in the first two. The other enemy,
+  // (0, 3) at (3, 4) m, is 3.2 m away and stays.
   const auto world = make_world(still_rg());
   world->reset(1);
   const Layout& layout = world->layout();
   world->teleport(layout.cell(3, 2));
   const int enemy = item_at(layout, 1, 2), other = item_at(layout, 0, 3);
-  const double s = 2.0, d = 2.0, r = 0.65, tau = 0.25;
+  const double s = 2.0, d = 2.0, r = std::sqrt(0.65 * 0.65 - 0.05 * 0.05), tau = 0.25;
   const double contact = (d - r) / s;
   ASSERT_GT(contact, 2 * tau);
   ASSERT_LE(contact, 3 * tau);
