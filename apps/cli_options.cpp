@@ -15,8 +15,7 @@ CLI::Validator count_in(std::uint64_t min, std::uint64_t max) {
   return CLI::Validator(
       [min, max](std::string& s) -> std::string {
         const std::optional<std::uint64_t> v = parse_count(s);
-        if (!v || *v < min || *v > max)
-          return fmt::format("must be a whole number from {} to {}, got '{}'", min, max, excerpt(s));
+        if (!v || *v < min || *v > max) return count_problem(min, max, -1, s);
         return {};
       },
       fmt::format("{}..{}", min, max));
@@ -26,10 +25,7 @@ CLI::Validator real_in(double low, double high, bool closed_low) {
   return CLI::Validator(
       [=](std::string& s) -> std::string {
         const std::optional<double> v = parse_number(s);
-        if (!v || !std::isfinite(*v) || *v > high || *v < low || (!closed_low && *v == low))
-          return fmt::format("must be a number in {}{}, {}], got '{}'", closed_low ? "[" : "(", low, high,
-                             excerpt(s));
-        return {};
+        return range_problem(RealRange{low, high, closed_low}, v ? *v : std::nan(""), s);
       },
       fmt::format("{}{},{}]", closed_low ? "[" : "(", low, high));
 }
@@ -58,7 +54,7 @@ void add_world_options(CLI::App& cmd, WorldArgs& args) {
   cmd.add_flag("--nonstationary", args.nonstationary,
                "Move a fraction of the objects every --relocate-every episodes");
   cmd.add_option("--relocate-every", args.relocate_every, "Episodes between relocations")
-      ->check(kPositiveCount)
+      ->check(count_in(1, kMaxIntervalEpisodes))
       ->capture_default_str();
   cmd.add_option("--relocate-fraction", args.relocate_fraction, "Fraction of objects that move")
       ->check(real_in(kRelocateFractionRange))

@@ -1,6 +1,6 @@
 // Command-line pieces the subcommands share: strict validators with one-line messages (numbers
 // in documented ranges, non-empty paths), and the options that choose and configure a world
-// (their values in world_args.h, the limits in command_limits.h).
+// (their values in rpb/runs/world_args.h, the limits in rpb/runs/limits.h).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,7 +16,7 @@ namespace rpb::app {
 CLI::Validator count_in(std::uint64_t min, std::uint64_t max);
 /// A finite real number x with `low` < x <= `high`, or `low` <= x <= `high` when `closed_low`.
 CLI::Validator real_in(double low, double high, bool closed_low);
-/// A finite real number in `range` (command_limits.h).
+/// A finite real number in `range` (rpb/runs/limits.h).
 CLI::Validator real_in(const RealRange& range);
 
 /// A whole number >= 0 of 64 bits (seeds).

@@ -32,7 +32,7 @@ std::function<int()> add_experiment_commands(CLI::App& app) {
   cmd->add_option("--backend", args->backend, "bullet or grid")->capture_default_str();
   cmd->add_option("--scale", args->scale, "paper (the paper's runs and episodes) or quick (a smoke test)")
       ->capture_default_str();
-  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")->check(kPositiveCount);
+  cmd->add_option("--jobs", args->jobs, "Threads (default: all cores)")->check(count_in(1, kMaxJobs));
   cmd->add_option("--seed", args->seed, "Base seed")->check(kCount)->capture_default_str();
   cmd->add_option("--shard", args->shard, "Run only the K-th of N disjoint shares of the runs: K/N");
   cmd->add_option("--phase", args->phase, "sweeps (phi, robustness, distance), comparisons, or both")

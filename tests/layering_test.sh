@@ -24,9 +24,9 @@ check "a public header includes a private dependency" $(src_files physics/includ
 # rpb::runs holds JSON values in its headers (nlohmann_json is its public dependency), nothing else.
 check "a runs header includes a private dependency" $(src_files runs/include | xargs -r grep -lE '#include *[<"](fmt/|CLI/)')
 check "runs includes render" $(src_files runs | xargs -r grep -lE '#include *"rpb/render/')
-check "a library or binding includes an apps header" $(src_files physics worlds learning render runs python | xargs -r grep -lE '#include *"[a-z_]+\.h"' | xargs -r grep -lE '#include *"(cli_options|scenario_options|output_record|command_error|[a-z]+_command)\.h"')
+check "a library or binding includes an apps header" $(src_files physics worlds learning render runs python tests | xargs -r grep -lE '#include *"[a-z_]+\.h"' | xargs -r grep -lE '#include *"(cli_options|scenario_options|output_record|command_error|[a-z]+_command)\.h"')
 # The executable's sources are its own (docs/library.md): no build rule outside apps/ names one.
-check "a build rule outside apps/ names an apps/ source" $(find . -path ./apps -prune -o -path './build*' -prune -o -name CMakeLists.txt -print | xargs -r grep -lE '(PROJECT_SOURCE_DIR\}|\.\.)/apps/')
+check "a build rule outside apps/ names an apps/ source" $(find . -path ./apps -prune -o -path './build*' -prune -o \( -name CMakeLists.txt -o -name '*.cmake' -o -name '*.cmake.in' \) -print | xargs -r grep -lE '(\}|\.\.)/apps/[A-Za-z0-9_./-]*\.(cpp|h)\b')
 check "a public header includes physics" $(src_files worlds/include learning/include 2>/dev/null | xargs -r grep -lE '#include *"rpb/physics/')
 # World knowledge is data (docs/worlds.md, "Adding a world"): no world's name appears as a string
 # literal in code outside its own files (the source that defines it and its header) and the registry.

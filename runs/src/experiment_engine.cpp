@@ -22,6 +22,7 @@
 
 #include "rpb/learning/experiment_records.h"
 #include "rpb/learning/parallel.h"
+#include "rpb/runs/limits.h"
 #include "rpb/runs/output.h"
 #include "rpb/runs/run_config.h"
 #include "rpb/runs/scenario.h"
@@ -323,7 +324,25 @@ void check_physical_folder(const std::string& out) {
   }
 }
 
+// Refuses the request's numbers outside the command line's ranges (rpb/runs/limits.h), with its
+// messages, before anything is written, and a scenario that apply_experiment_scenario did not read.
+void check_request_numbers(const ExperimentRequest& a) {
+  const auto refuse = [](const char* option, long long low, long long high, long long got) {
+    throw std::invalid_argument(
+        fmt::format("{}: must be a whole number from {} to {}, got '{}'", option, low, high, got));
+  };
+  if (a.ticks_per_action < 1 || a.ticks_per_action > kMaxTicksPerAction)
+    refuse("--ticks-per-action", 1, kMaxTicksPerAction, a.ticks_per_action);
+  if (a.jobs < 0 || a.jobs > static_cast<int>(kMaxJobs)) refuse("--jobs", 1, kMaxJobs, a.jobs);
+  if (a.runs < 0 || a.runs > static_cast<int>(kMaxRuns)) refuse("--runs", 1, kMaxRuns, a.runs);
+  if (a.episodes < 0 || a.episodes > static_cast<int>(kMaxEpisodesPerPreference))
+    refuse("--episodes-per-pref", 1, kMaxEpisodesPerPreference, a.episodes);
+  if (!a.scenario.empty() && a.scenario_json.empty())
+    throw std::invalid_argument("the request names a scenario that apply_experiment_scenario has not read");
+}
+
 std::string run_physical(const ExperimentRequest& a, const ExperimentProgress& progress) {
+  check_request_numbers(a);
   if (!a.shard.empty() || a.phase != "both" || !a.sweeps.empty())
     throw std::invalid_argument("experiment physical takes no --shard, --phase or --sweeps");
   // Force dynamics is a Bullet-backend mode (docs/experiments.md, "physical").
@@ -481,6 +500,7 @@ std::string run_experiment(const ExperimentRequest& a, const ExperimentProgress&
   if (!scale_named(a.scale))
     throw std::invalid_argument(
         fmt::format("unknown scale '{}' (expected paper or quick)", excerpt(a.scale)));
+  check_request_numbers(a);
   const auto [k, n] = parse_shard(a.shard);
   if (a.phase != "both" && a.phase != "sweeps" && a.phase != "comparisons")
     throw std::invalid_argument(

@@ -87,7 +87,7 @@ class Reader {
         fmt::format("{}:{}: {}", quote_path(path_), it == lines_.end() ? 1 : it->second, message));
   }
 
-  // A number in `range`, the command line's (command_limits.h).
+  // A number in `range`, the command line's (rpb/runs/limits.h).
   double number(const Json& j, const std::string& key, const RealRange& range) const {
     if (!j.is_number()) fail(key, fmt::format("'{}' must be a number", key));
     const double v = j.get<double>();
@@ -134,8 +134,6 @@ struct Key {
   std::function<void(const Reader&, const Json&, const std::string&, WorldArgs&)> read;
   bool force_only = false;  // read by the force dynamics alone: refused under servo
 };
-
-constexpr std::int64_t kMaxInterval = 1'000'000'000;
 
 std::vector<Key> physics_keys() {
   auto real = [](double WorldArgs::*field, RealRange range) {
@@ -331,7 +329,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path) {
     const std::vector<Key> keys = {
         {"every", "--relocate-every",
          [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {
-           w.relocate_every = rd.count(j, key, 1, kMaxInterval);
+           w.relocate_every = rd.count(j, key, 1, static_cast<std::int64_t>(kMaxIntervalEpisodes));
          }},
         {"fraction", "--relocate-fraction",
          [](const Reader& rd, const Json& j, const std::string& key, WorldArgs& w) {

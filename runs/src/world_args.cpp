@@ -12,7 +12,36 @@
 
 namespace rpb {
 
+namespace {
+
+// Refuses a number outside the command line's range with its message ("--thrust: must be a number
+// in [0, 1000000], got '-1'"): a caller that is not the command line (Python, a C++ program) meets
+// the same limits (rpb/runs/limits.h).
+void check_real(const char* option, double value, const RealRange& range) {
+  if (const std::string problem = range_problem(range, value); !problem.empty())
+    throw std::invalid_argument(fmt::format("{}: {}", option, problem));
+}
+
+void check_count(const char* option, long long value, std::uint64_t min, std::uint64_t max) {
+  if (const std::string problem = count_problem(min, max, value); !problem.empty())
+    throw std::invalid_argument(fmt::format("{}: {}", option, problem));
+}
+
+}  // namespace
+
 WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
+  check_count("--relocate-every", args.relocate_every, 1, kMaxIntervalEpisodes);
+  check_real("--relocate-fraction", args.relocate_fraction, kRelocateFractionRange);
+  check_count("--ticks-per-action", args.ticks_per_action, 1, kMaxTicksPerAction);
+  check_real("--action-seconds", args.action_seconds, kActionSecondsRange);
+  check_real("--mass", args.mass, kMassRange);
+  check_real("--thrust", args.thrust, kNonNegativePhysicalRange);
+  check_real("--friction", args.friction, kNonNegativePhysicalRange);
+  check_real("--restitution", args.restitution, kRestitutionRange);
+  check_real("--direction-noise", args.direction_noise, kDirectionNoiseRange);
+  check_real("--magnitude-noise", args.magnitude_noise, kMagnitudeNoiseRange);
+  check_real("--still-speed", args.still_speed, kNonNegativePhysicalRange);
+  check_real("--current", args.current, kCurrentRange);
   WorldOptions options{.name = args.world,
                        .random_layout = args.random_layout,
                        .fixed_start = args.fixed_start,
@@ -121,7 +150,8 @@ Drift parse_drift(const std::string& text, const std::string& name_in_messages) 
   const auto low = parse_number(text.substr(eq + 1, colon - eq - 1));
   const auto high = parse_number(text.substr(colon + 1, comma - colon - 1));
   const auto every = parse_count(text.substr(comma + 7));
-  if (!low || !high || !every || *every < 1 || *every > 1'000'000'000) throw bad();
+  if (!low || !high || !every || *every < 1 || *every > static_cast<long long>(kMaxIntervalEpisodes))
+    throw bad();
   d.low = *low;
   d.high = *high;
   d.every_episodes = static_cast<int>(*every);

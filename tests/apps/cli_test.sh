@@ -278,7 +278,7 @@ printf '{\n  "world": "mars"\n}\n' >"$tmp/bad4.json"
 printf '{\n  "world": "dst",\n  "physics": {"mass": 1e3084}\n}\n' >"$tmp/bad5.json"
 expect_error "scenario number beyond double" "bad5.json:3: not valid JSON: number overflow parsing '1e3084'" simulate --scenario "$tmp/bad5.json"
 expect_error "scenario unknown world" "bad4.json:2: 'world' is 'mars'" simulate --scenario "$tmp/bad4.json"
-# The command line and the scenario take the same ranges (apps/command_limits.h): an action of
+# The command line and the scenario take the same ranges (rpb/runs/limits.h): an action of
 # 1e-7 s and a relocated fraction of 1e-10 are accepted by both, an action of 0 s refused by both
 # with the same open interval.
 "$rpb" simulate --world dst --backend grid --action-seconds 1e-7 --nonstationary --relocate-fraction 1e-10 --episodes 1 >/dev/null && pass || fail "tiny action and fraction on the command line"

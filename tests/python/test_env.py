@@ -188,6 +188,9 @@ def test_errors_are_value_errors_with_the_command_lines_messages(rpb_exe, tmp_pa
         (lambda: rpb.make("sar", map=tmp_path / "missing.map"), ["simulate", "--world", "sar", "--map", str(tmp_path / "missing.map")]),
         (lambda: rpb.make("dst", state="nope"), ["simulate", "--world", "dst", "--state", "nope"]),
         (lambda: rpb.make("dst", map=bad_map), ["simulate", "--world", "dst", "--map", str(bad_map)]),
+        # The command line's ranges hold for keywords too (rpb/runs/limits.h).
+        (lambda: rpb.make("dst", action_seconds=1000), ["simulate", "--world", "dst", "--action-seconds", "1000"]),
+        (lambda: rpb.make("dst", mass=2000000), ["simulate", "--world", "dst", "--mass", "2000000"]),
     ]
     for make, argv in cases:
         with pytest.raises(ValueError) as e:

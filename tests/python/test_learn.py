@@ -88,6 +88,8 @@ def test_bad_arguments_raise_the_command_lines_messages(rpb_exe, tmp_path):
         (dict(config="nope"), ["--config", "nope"]),
         (dict(distance="nope"), ["--distance", "nope"]),
         (dict(prefs=str(tmp_path / "missing.txt")), ["--prefs", str(tmp_path / "missing.txt")]),
+        (dict(runs=20000), ["--runs", "20000"]),  # the command line's ranges hold for keywords too
+        (dict(alpha=0), ["--alpha", "0"]),
     ]
     for kw, argv in cases:
         with pytest.raises(ValueError) as e:

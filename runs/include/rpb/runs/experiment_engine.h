@@ -53,7 +53,9 @@ const std::vector<std::string>& experiment_scenario_keys();
 void apply_experiment_scenario(const OptionGiven& given, ExperimentRequest& request);
 
 /// Runs the experiment `request` asks for into request.out (resuming what is there), reporting
-/// progress lines to `progress`. Returns the line that says what it wrote. Throws
+/// progress lines to `progress`. A request naming a scenario must have been through
+/// apply_experiment_scenario (which sets scenario_json); every number is checked against the
+/// command line's ranges before anything is written. Returns the line that says what it wrote. Throws
 /// std::invalid_argument for a bad request and std::runtime_error for a folder it may not use,
 /// each one line; what a killed or failed run leaves is resumed by the next.
 std::string run_experiment(const ExperimentRequest& request, const ExperimentProgress& progress = {});

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 namespace rpb {
 
@@ -33,6 +35,9 @@ inline constexpr double kMaxBenchSeconds = 3600;
 inline constexpr double kMaxActionSeconds = 60;
 /// The largest mass (kg), thrust (N), friction rate (1/s) or still speed (m/s) the command line takes.
 inline constexpr double kMaxPhysicalValue = 1e6;
+/// The most episodes between two relocations or two draws of a drift (--relocate-every,
+/// "nonstationary.every", a drift's every=N).
+inline constexpr std::uint64_t kMaxIntervalEpisodes = 1'000'000'000;
 /// The largest thrust-direction noise, radians (pi / 2: a thrust never points backwards).
 inline constexpr double kMaxDirectionNoise = 1.5707963267948966;
 /// The largest relative thrust-magnitude noise (below 1: a thrust never reverses).
@@ -63,5 +68,17 @@ inline constexpr RealRange kMagnitudeNoiseRange{0, kMaxMagnitudeNoise, true};
 inline constexpr RealRange kCurrentRange{-kMaxPhysicalValue, kMaxPhysicalValue, true};
 /// --relocate-fraction, "nonstationary.fraction": a fraction in (0, 1].
 inline constexpr RealRange kRelocateFractionRange{0, 1, false};
+/// --alpha, --rfpb-membership: a fraction in (0, 1].
+inline constexpr RealRange kFractionRange{0, 1, false};
+/// --epsilon, --gamma, --ols-weight-floor: in [0, 1].
+inline constexpr RealRange kUnitIntervalRange{0, 1, true};
+
+/// Why `value` is outside `range`, as the command line says it: "must be a number in [0, 1000000],
+/// got '-1'" (`written`: the value as the user wrote it; empty: the value itself). Empty when inside.
+std::string range_problem(const RealRange& range, double value, std::string_view written = {});
+
+/// The same for a whole number from `min` to `max`: "must be a whole number from 1 to 1000, got '0'".
+std::string count_problem(std::uint64_t min, std::uint64_t max, long long value,
+                          std::string_view written = {});
 
 }  // namespace rpb

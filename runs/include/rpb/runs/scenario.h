@@ -3,7 +3,7 @@
 // line-precise errors ("FILE:LINE: message"). docs/scenarios.md, "Scenario files", lists the keys.
 //
 // A command that takes `--scenario FILE` reads it, then lets every option given on the command
-// line override the file's value (the command line's side, CLI11's, is apps/scenario_options.h); its outputs
+// line override the file's value (apply_scenario: the caller says which options were given); its outputs
 // record the scenario: its contents and the contents of the map it names, with the path only as information
 // (docs/scenarios.md, "What outputs record").
 #pragma once
