@@ -29,7 +29,7 @@ echo "clang-format: ${#sources[@]} files formatted"
 # status does not say so.
 units=$(grep -c '"file":' build/compile_commands.json)
 status=0
-run-clang-tidy-14 -quiet -p build -j "$(nproc)" -header-filter='/(physics|worlds|learning|render|apps|tests|python)/' \
+run-clang-tidy-14 -quiet -p build -j "$(nproc)" -header-filter='/(physics|worlds|learning|render|runs|apps|tests|python)/' \
   >"$log" 2>&1 || status=$?
 sed -i 's/\x1b\[[0-9;]*m//g' "$log"
 if [ "$status" -ne 0 ] || grep -qE '(warning|error): ' "$log"; then

@@ -71,6 +71,9 @@ def world_args_and_seed(world: str | None = None, scenario=None, **options):
             setattr(args, key, value)
         except TypeError:
             raise TypeError(f"world option '{key}' takes {type(current).__name__}, got {value!r}") from None
+    # A force-only setting under servo is refused, as the command line refuses it.
+    given = ["--" + key.replace("_", "-") for key, value in options.items() if value is not None]
+    _rpb.check_world_args(args, given, os.fspath(scenario) if scenario is not None else None)
     return args, seed
 
 

@@ -275,6 +275,19 @@ void bind_worlds(py::module_& m) {
         return py::make_tuple(s.world, s.seed ? py::object(py::int_(*s.seed)) : py::object(py::none()));
       },
       py::arg("path"), "A scenario file's world arguments and seed (None without one); ValueError FILE:LINE");
+  m.def(
+      "check_world_args",
+      [](const WorldArgs& args, const std::vector<std::string>& given,
+         const std::optional<std::string>& scenario) {
+        const auto was_given = [&given](const std::string& option) {
+          return std::find(given.begin(), given.end(), option) != given.end();
+        };
+        const std::optional<Scenario> s = scenario ? std::optional(read_scenario(*scenario)) : std::nullopt;
+        refuse_force_only_under_servo(was_given, args, s ? &*s : nullptr);
+      },
+      py::arg("args"), py::arg("given"), py::arg("scenario") = py::none(),
+      "Refuses, as the command line does, a force-only setting given (options as --name) or set by the "
+      "scenario while the dynamics is servo; ValueError");
   py::class_<Rng>(m, "Rng", "The project's generator (rpb/worlds/rng.h), for reproducing its streams")
       .def(py::init<std::uint64_t>(), py::arg("seed"))
       .def("below", &Rng::below, py::arg("n"))

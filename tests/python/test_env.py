@@ -191,6 +191,7 @@ def test_errors_are_value_errors_with_the_command_lines_messages(rpb_exe, tmp_pa
         # The command line's ranges hold for keywords too (rpb/runs/limits.h).
         (lambda: rpb.make("dst", action_seconds=1000), ["simulate", "--world", "dst", "--action-seconds", "1000"]),
         (lambda: rpb.make("dst", mass=2000000), ["simulate", "--world", "dst", "--mass", "2000000"]),
+        (lambda: rpb.make("dst", thrust=5), ["simulate", "--world", "dst", "--thrust", "5"]),
     ]
     for make, argv in cases:
         with pytest.raises(ValueError) as e:
