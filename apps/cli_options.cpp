@@ -15,7 +15,7 @@ CLI::Validator count_in(std::uint64_t min, std::uint64_t max) {
   return CLI::Validator(
       [min, max](std::string& s) -> std::string {
         const std::optional<std::uint64_t> v = parse_count(s);
-        if (!v || *v < min || *v > max) return count_problem(min, max, -1, s);
+        if (!v || *v < min || *v > max) return count_message(min, max, s);
         return {};
       },
       fmt::format("{}..{}", min, max));
@@ -25,7 +25,9 @@ CLI::Validator real_in(double low, double high, bool closed_low) {
   return CLI::Validator(
       [=](std::string& s) -> std::string {
         const std::optional<double> v = parse_number(s);
-        return range_problem(RealRange{low, high, closed_low}, v ? *v : std::nan(""), s);
+        const RealRange range{low, high, closed_low};
+        if (!v || !in_range(range, *v)) return range_message(range, s);
+        return {};
       },
       fmt::format("{}{},{}]", closed_low ? "[" : "(", low, high));
 }

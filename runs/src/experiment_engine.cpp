@@ -327,16 +327,11 @@ void check_physical_folder(const std::string& out) {
 // Refuses the request's numbers outside the command line's ranges (rpb/runs/limits.h), with its
 // messages, before anything is written, and a scenario that apply_experiment_scenario did not read.
 void check_request_numbers(const ExperimentRequest& a) {
-  const auto refuse = [](const char* option, long long low, long long high, long long got) {
-    throw std::invalid_argument(
-        fmt::format("{}: must be a whole number from {} to {}, got '{}'", option, low, high, got));
-  };
-  if (a.ticks_per_action < 1 || a.ticks_per_action > kMaxTicksPerAction)
-    refuse("--ticks-per-action", 1, kMaxTicksPerAction, a.ticks_per_action);
-  if (a.jobs < 0 || a.jobs > static_cast<int>(kMaxJobs)) refuse("--jobs", 1, kMaxJobs, a.jobs);
-  if (a.runs < 0 || a.runs > static_cast<int>(kMaxRuns)) refuse("--runs", 1, kMaxRuns, a.runs);
-  if (a.episodes < 0 || a.episodes > static_cast<int>(kMaxEpisodesPerPreference))
-    refuse("--episodes-per-pref", 1, kMaxEpisodesPerPreference, a.episodes);
+  // 0 jobs, runs or episodes: the default (all cores, the scale's).
+  check_count("--ticks-per-action", a.ticks_per_action, 1, kMaxTicksPerAction);
+  if (a.jobs != 0) check_count("--jobs", a.jobs, 1, kMaxJobs);
+  if (a.runs != 0) check_count("--runs", a.runs, 1, kMaxRuns);
+  if (a.episodes != 0) check_count("--episodes-per-pref", a.episodes, 1, kMaxEpisodesPerPreference);
   if (!a.scenario.empty() && a.scenario_json.empty())
     throw std::invalid_argument("the request names a scenario that apply_experiment_scenario has not read");
 }

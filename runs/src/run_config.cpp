@@ -19,29 +19,21 @@ namespace {
 // command line. A setting at its "not given" value (phi 0, window 0, gamma -1, jobs 0) is the
 // default the option's help names, not a value to check.
 void check_run_numbers(const RunArgs& a) {
-  const auto count = [](const char* option, long long value, std::uint64_t min, std::uint64_t max) {
-    if (const std::string problem = count_problem(min, max, value); !problem.empty())
-      throw std::invalid_argument(fmt::format("{}: {}", option, problem));
-  };
-  const auto real = [](const char* option, double value, const RealRange& range) {
-    if (const std::string problem = range_problem(range, value); !problem.empty())
-      throw std::invalid_argument(fmt::format("{}: {}", option, problem));
-  };
-  count("--runs", a.runs, 1, kMaxRuns);
-  count("--episodes-per-pref", a.episodes_per_pref, 1, kMaxEpisodesPerPreference);
-  if (a.window != 0) count("--window", a.window, 1, kMaxEpisodesPerPreference);
-  count("--eval-episodes", a.eval_episodes, 0, kMaxEvalEpisodes);
-  if (a.jobs != 0) count("--jobs", a.jobs, 1, kMaxJobs);
+  check_count("--runs", a.runs, 1, kMaxRuns);
+  check_count("--episodes-per-pref", a.episodes_per_pref, 1, kMaxEpisodesPerPreference);
+  if (a.window != 0) check_count("--window", a.window, 1, kMaxEpisodesPerPreference);
+  check_count("--eval-episodes", a.eval_episodes, 0, kMaxEvalEpisodes);
+  if (a.jobs != 0) check_count("--jobs", a.jobs, 1, kMaxJobs);
   if (a.phi != 0 && !(a.phi > 0 && std::isfinite(a.phi)))
     throw std::invalid_argument(fmt::format("--phi: must be a number > 0, got '{}'", a.phi));
-  if (a.gamma != -1) real("--gamma", a.gamma, kUnitIntervalRange);
-  real("--alpha", a.sql.alpha, kFractionRange);
-  real("--epsilon", a.sql.epsilon, kUnitIntervalRange);
-  count("--tlo-thresholds", a.tlo_thresholds, 1, kMaxTloThresholds);
-  count("--rfpb-regions", a.rfpb_regions, 2, kMaxRfpbRegions);
-  real("--rfpb-membership", a.rfpb_membership, kFractionRange);
-  real("--ols-weight-floor", a.ols_weight_floor, kUnitIntervalRange);
-  count("--max-offline-episodes", a.max_offline_episodes, 1, kMaxOfflineEpisodes);
+  if (a.gamma != -1) check_real("--gamma", a.gamma, kUnitIntervalRange);
+  check_real("--alpha", a.sql.alpha, kFractionRange);
+  check_real("--epsilon", a.sql.epsilon, kUnitIntervalRange);
+  check_count("--tlo-thresholds", a.tlo_thresholds, 1, kMaxTloThresholds);
+  check_count("--rfpb-regions", a.rfpb_regions, 2, kMaxRfpbRegions);
+  check_real("--rfpb-membership", a.rfpb_membership, kFractionRange);
+  check_real("--ols-weight-floor", a.ols_weight_floor, kUnitIntervalRange);
+  check_count("--max-offline-episodes", a.max_offline_episodes, 1, kMaxOfflineEpisodes);
 }
 
 }  // namespace

@@ -12,24 +12,8 @@
 
 namespace rpb {
 
-namespace {
-
-// Refuses a number outside the command line's range with its message ("--thrust: must be a number
-// in [0, 1000000], got '-1'"): a caller that is not the command line (Python, a C++ program) meets
-// the same limits (rpb/runs/limits.h).
-void check_real(const char* option, double value, const RealRange& range) {
-  if (const std::string problem = range_problem(range, value); !problem.empty())
-    throw std::invalid_argument(fmt::format("{}: {}", option, problem));
-}
-
-void check_count(const char* option, long long value, std::uint64_t min, std::uint64_t max) {
-  if (const std::string problem = count_problem(min, max, value); !problem.empty())
-    throw std::invalid_argument(fmt::format("{}: {}", option, problem));
-}
-
-}  // namespace
-
 WorldOptions world_options(const WorldArgs& args, StateEncoding fallback) {
+  // The command line's ranges with its messages, for every caller (rpb/runs/limits.h).
   check_count("--relocate-every", args.relocate_every, 1, kMaxIntervalEpisodes);
   check_real("--relocate-fraction", args.relocate_fraction, kRelocateFractionRange);
   check_count("--ticks-per-action", args.ticks_per_action, 1, kMaxTicksPerAction);

@@ -73,12 +73,22 @@ inline constexpr RealRange kFractionRange{0, 1, false};
 /// --epsilon, --gamma, --ols-weight-floor: in [0, 1].
 inline constexpr RealRange kUnitIntervalRange{0, 1, true};
 
-/// Why `value` is outside `range`, as the command line says it: "must be a number in [0, 1000000],
-/// got '-1'" (`written`: the value as the user wrote it; empty: the value itself). Empty when inside.
-std::string range_problem(const RealRange& range, double value, std::string_view written = {});
+/// Whether `value` is a finite number in `range`.
+bool in_range(const RealRange& range, double value);
 
-/// The same for a whole number from `min` to `max`: "must be a whole number from 1 to 1000, got '0'".
-std::string count_problem(std::uint64_t min, std::uint64_t max, long long value,
-                          std::string_view written = {});
+/// What the command line says of a value outside `range`, as the user wrote it: "must be a number
+/// in [0, 1000000], got '-1'".
+std::string range_message(const RealRange& range, std::string_view written);
+
+/// The same of a whole number outside `min` to `max`: "must be a whole number from 1 to 1000, got '0'".
+std::string count_message(std::uint64_t min, std::uint64_t max, std::string_view written);
+
+/// Throws std::invalid_argument "OPTION: " and range_message when `value` is outside `range`: the
+/// command line's limits and words, for the callers that are not the command line (Python, a C++
+/// program), whose values were never text.
+void check_real(std::string_view option, double value, const RealRange& range);
+
+/// The same for a whole number from `min` to `max`.
+void check_count(std::string_view option, long long value, std::uint64_t min, std::uint64_t max);
 
 }  // namespace rpb
