@@ -37,6 +37,11 @@ RENDER_MODES = ("rgb_array",)
 _SEED_LIMIT = 2**64
 
 
+def option_of(keyword: str) -> str:
+    """The command-line option a keyword stands for: ``ticks_per_action`` is ``--ticks-per-action``."""
+    return "--" + keyword.replace("_", "-")
+
+
 def world_args(world: str | None = None, scenario=None, **options) -> _rpb.WorldArgs:
     """The C++ world arguments (see ``world_args_and_seed``, whose seed this drops)."""
     return world_args_and_seed(world, scenario, **options)[0]
@@ -72,7 +77,7 @@ def world_args_and_seed(world: str | None = None, scenario=None, **options):
         except TypeError:
             raise TypeError(f"world option '{key}' takes {type(current).__name__}, got {value!r}") from None
     # A force-only setting under servo is refused, as the command line refuses it.
-    given = ["--" + key.replace("_", "-") for key, value in options.items() if value is not None]
+    given = [option_of(key) for key, value in options.items() if value is not None]
     _rpb.check_world_args(args, given, os.fspath(scenario) if scenario is not None else None)
     return args, seed
 

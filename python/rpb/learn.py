@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _rpb
-from .env import world_args, world_args_and_seed
+from .env import option_of, world_args, world_args_and_seed
 
 try:
     import pandas as _pandas
@@ -88,13 +88,9 @@ def run(world: str | None = None, *, quality: bool = True, **options) -> RunSet:
     return RunSet(episode_arrays=out["episodes"], summary=out["summary"], coverage_sets=list(out["coverage_sets"]))
 
 
-# experiment()'s keywords and the options of `rpb experiment` they stand for.
-_EXPERIMENT_OPTIONS = {
-    "config": "--config", "world": "--world", "backend": "--backend", "scale": "--scale", "jobs": "--jobs",
-    "seed": "--seed", "shard": "--shard", "phase": "--phase", "sweeps": "--sweeps",
-    "ticks_per_action": "--ticks-per-action", "runs": "--runs", "episodes_per_pref": "--episodes-per-pref",
-    "scenario": "--scenario",
-}
+# experiment()'s keywords: `rpb experiment`'s options (option_of).
+_EXPERIMENT_KEYS = {"config", "world", "backend", "scale", "jobs", "seed", "shard", "phase", "sweeps",
+                    "ticks_per_action", "runs", "episodes_per_pref", "scenario"}
 
 
 def experiment(name: str, *, out, progress: bool = False, **options) -> str:
@@ -111,12 +107,12 @@ def experiment(name: str, *, out, progress: bool = False, **options) -> str:
     request.out = os.fspath(out)
     given = []
     for key, value in options.items():
-        if key not in _EXPERIMENT_OPTIONS:
+        if key not in _EXPERIMENT_KEYS:
             raise TypeError(f"unknown experiment option '{key}'")
         if value is None:
             continue
         setattr(request, key, os.fspath(value) if isinstance(value, os.PathLike) else value)
-        given.append(_EXPERIMENT_OPTIONS[key])
+        given.append(option_of(key))
     return _rpb.experiment(request, given, progress)
 
 

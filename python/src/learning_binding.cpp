@@ -258,11 +258,8 @@ void bind_learning(py::module_& m) {
   m.def(
       "experiment",
       [](ExperimentRequest request, const std::vector<std::string>& given, bool progress) {
-        const auto was_given = [&given](const std::string& option) {
-          return std::find(given.begin(), given.end(), option) != given.end();
-        };
         py::gil_scoped_release release;
-        apply_experiment_scenario(was_given, request);
+        apply_experiment_scenario(given_among(given), request);
         const ExperimentProgress report = [](const std::string& line) {
           std::fprintf(stderr, "%s\n", line.c_str());
         };

@@ -279,11 +279,8 @@ void bind_worlds(py::module_& m) {
       "check_world_args",
       [](const WorldArgs& args, const std::vector<std::string>& given,
          const std::optional<std::string>& scenario) {
-        const auto was_given = [&given](const std::string& option) {
-          return std::find(given.begin(), given.end(), option) != given.end();
-        };
         const std::optional<Scenario> s = scenario ? std::optional(read_scenario(*scenario)) : std::nullopt;
-        refuse_force_only_under_servo(was_given, args, s ? &*s : nullptr);
+        refuse_force_only_under_servo(given_among(given), args, s ? &*s : nullptr);
       },
       py::arg("args"), py::arg("given"), py::arg("scenario") = py::none(),
       "Refuses, as the command line does, a force-only setting given (options as --name) or set by the "

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -407,6 +408,12 @@ std::string scenario_difference(const Json& recorded, const Json& wanted) {
   };
   if (text(a) != text(b)) return "the map's contents differ";
   return {};
+}
+
+OptionGiven given_among(std::vector<std::string> given) {
+  return [given = std::move(given)](const std::string& option) {
+    return std::find(given.begin(), given.end(), option) != given.end();
+  };
 }
 
 void apply_scenario(const Scenario& scenario, const OptionGiven& given, WorldArgs& args,

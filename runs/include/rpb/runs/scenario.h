@@ -59,6 +59,9 @@ void refuse_keys_except(const Scenario& scenario, const std::vector<std::string>
 /// override a scenario's.
 using OptionGiven = std::function<bool(const std::string& option)>;
 
+/// The options in `given` (a caller that knows them as a list: Python's keywords).
+OptionGiven given_among(std::vector<std::string> given);
+
 /// Copies into `args` (and `seed`) every value of `scenario` whose option was not `given`.
 void apply_scenario(const Scenario& scenario, const OptionGiven& given, WorldArgs& args, std::uint64_t* seed);
 
