@@ -226,7 +226,6 @@ struct Scene::Impl {
   // The agent's continuous collision detection: Bullet sweeps a sphere of 0.9 radii along a step
   // whose motion exceeds half a radius, and stops the agent at the first contact on the way.
   void set_continuous(bool on) {
-    settings.continuous = on;
     agent->setCcdMotionThreshold(on ? static_cast<btScalar>(settings.agent_radius / 2) : 0);
     agent->setCcdSweptSphereRadius(on ? static_cast<btScalar>(settings.agent_radius * 0.9) : 0);
   }
